@@ -8,6 +8,10 @@ import { CHROMIUM_ARGS, findChromium } from "./chromium.mjs";
 import { serveStatic } from "./serve-static.mjs";
 
 const EDITS = 60;
+/** The field edited (default m); `npm run bench:ui -- x1` drags the profile shift instead. */
+const FIELD = process.argv[2] ?? "m";
+/** 20 values swept up, then again from the start (m 2.0 … 3.9 mm; x1 −0.3 … 0.65). */
+const valueAt = (i) => (FIELD === "m" ? 2 + (i % 20) * 0.1 : FIELD === "x1" ? -0.3 + (i % 20) * 0.05 : FIELD === "z1" ? 10 + (i % 20) : Number.NaN);
 const SETTLE_MS = 40;
 const chromiumPath = findChromium();
 if (chromiumPath === null) { console.error("bench:ui needs Chromium at /usr/bin/chromium"); process.exit(1); }
@@ -34,11 +38,15 @@ function installHook() {
   };
 }
 
-/** One edit of m inside the page; resolves with its latencies (ms from the input event). */
-function editOnce(value) {
+/**
+ * One edit of a field inside the page; resolves with its latencies (ms from the input
+ * event). `frame` is the start of the first animation frame after the input (the rAF
+ * timestamp): the wait for it is set by the display's refresh (vsync), not by the page.
+ */
+function editOnce([field, value]) {
   return new Promise((resolve) => {
     const log = window.__gpdLog;
-    const input = document.querySelector("input[name=m]");
+    const input = document.querySelector(`input[name=${field}]`);
     const results = document.querySelector("#results") ?? document.body;
     const visible = [...document.querySelectorAll("[data-figure]")].filter((c) => {
       const r = c.getBoundingClientRect();
@@ -51,12 +59,19 @@ function editOnce(value) {
     const t0 = performance.now();
     input.value = String(value);
     input.dispatchEvent(new Event("input", { bubbles: true }));
+    // Requested after the page's own (during dispatch), so it runs last in that frame.
+    let frame = NaN;
+    let frameLast = NaN;
+    requestAnimationFrame((ts) => { frame = ts; frameLast = performance.now(); });
     const poll = () => {
       const drawn = log.drawn.slice(d0);
-      if (new Set(drawn.map((d) => d.id)).size < 11 || drawn.some((d) => d.done === null) || resultsAt === null) { setTimeout(poll, 5); return; }
+      if (Number.isNaN(frameLast) || new Set(drawn.map((d) => d.id)).size < 11 || drawn.some((d) => d.done === null) || resultsAt === null) { setTimeout(poll, 5); return; }
       mo.disconnect();
       const vis = drawn.filter((d) => visible.includes(d.id));
+      const first = vis.reduce((a, d) => (a === null || d.done < a.done ? d : a), null);
       resolve({
+        frameWait: frame - t0,
+        firstFrame: first !== null && first.at <= frameLast ? 1 : 0,
         results: resultsAt - t0,
         firstVisible: vis.length === 0 ? NaN : Math.min(...vis.map((d) => d.done)) - t0,
         allVisible: vis.length === 0 ? NaN : Math.max(...vis.map((d) => d.done)) - t0,
@@ -99,7 +114,7 @@ try {
   await page.evaluate(() => { window.__gpdLog.kinds = {}; });
   const runs = [];
   for (let i = 0; i < EDITS; i++) {
-    runs.push(await page.evaluate(editOnce, 2 + (i % 20) * 0.1));
+    runs.push(await page.evaluate(editOnce, [FIELD, valueAt(i)]));
     await page.waitForTimeout(SETTLE_MS);
   }
   const { raw, gz, files } = bundleSizes();
@@ -108,6 +123,9 @@ try {
     ["metric", "median ms", "p95 ms", "target"],
     row("input → results table updated", runs.map((r) => r.results), "p95 ≤ 17"),
     row("input → first visible chart on screen", runs.map((r) => r.firstVisible), "p95 ≤ 17"),
+    row("  of which: wait for the next frame (vsync)", runs.map((r) => r.frameWait), ""),
+    row("  first frame start → first visible chart on screen", runs.map((r) => r.firstVisible - r.frameWait), ""),
+    ["  first visible chart drawn in the first frame after the input", `${runs.filter((r) => r.firstFrame === 1).length} of ${runs.length}`, "", ""],
     row(`input → all visible charts (${runs[0]?.visibleCount ?? 0}) on screen`, runs.map((r) => r.allVisible), "p95 ≤ 50"),
     row("input → all eleven charts drawn", runs.map((r) => r.all), "p95 ≤ 120"),
     ["navigation → form + results painted (FCP)", f1(load.fcp), "", "≤ 300"],
@@ -119,7 +137,7 @@ try {
   const widths = rows[0].map((_, c) => Math.max(...rows.map((r) => String(r[c]).length)));
   for (const r of rows) console.log(r.map((v, c) => String(v).padEnd(widths[c])).join("  "));
   const kinds = await page.evaluate(() => window.__gpdLog.kinds);
-  console.log(`(${EDITS} edits of m at 1280×800, chart panel scrolled into view; chart updates by kind: ${JSON.stringify(kinds)})`);
+  console.log(`(${EDITS} edits of ${FIELD} at 1280×800, chart panel scrolled into view; chart updates by kind: ${JSON.stringify(kinds)})`);
 } finally {
   await browser.close();
   await server.close();

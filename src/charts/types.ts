@@ -19,6 +19,8 @@ export interface TraceLine {
   readonly dash?: "solid" | "dash" | "dot" | "dashdot";
   readonly width?: number;
   readonly shape?: "linear" | "hv";
+  /** Plotly drops near-collinear points unless false (set by the ui layer). */
+  readonly simplify?: boolean;
 }
 
 export interface TraceMarker {

@@ -52,14 +52,24 @@ export function checksSummary(checks: readonly Check[]): string {
   return `${plural(errors, "error")}, ${plural(warnings, "warning")}`;
 }
 
+/** Everything a check item shows: equal keys, equal items. */
+const itemKey = (c: Check): string =>
+  [c.id, c.level, c.message, c.quantity, formatValue(c.value, isTeeth(c)), formatValue(c.limit, isTeeth(c)), c.source, c.fix, c.apply?.key, c.apply?.value].join("\u0000");
+
 export function createChecks(onApply: ApplyFix): ChecksView {
   const summary = el("p", { class: "checks-summary", "aria-live": "polite" });
   const list = el("ul", { class: "checks-list" });
   const element = el("div", { class: "checks" }, [summary, list]);
+  let shown: string | null = null;
   return {
     element,
     render(checks) {
       const sorted = [...checks].sort((a, b) => LEVEL_RANK[a.level] - LEVEL_RANK[b.level]);
+      // Unchanged checks keep their DOM: no relayout per edit, no repeated live-region
+      // announcement, and a focused Apply button stays focused.
+      const key = sorted.map(itemKey).join("\n");
+      if (key === shown) return;
+      shown = key;
       summary.textContent = checksSummary(sorted);
       replaceChildren(list, sorted.map((c) => checkItem(c, onApply)));
     },

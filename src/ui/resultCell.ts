@@ -14,8 +14,10 @@ export function createResultCell(path: string): ResultCell {
   return {
     td,
     set(v, text, reason) {
-      value.textContent = text;
       const missing = v === null || v === undefined || !Number.isFinite(v);
+      // An unchanged cell is left alone: a text write dirties its layout even when equal.
+      if (!missing && value.textContent === text && !value.hasAttribute("data-missing")) return;
+      value.textContent = text;
       if (!missing) {
         value.removeAttribute("title");
         value.removeAttribute("tabindex");

@@ -5,7 +5,7 @@ import { afterAll, beforeAll, describe, expect, test } from "vitest";
 import { computeDesign, DEFAULTS } from "../../src/index.ts";
 import { FIGURES } from "../../src/charts/registry.ts";
 import { ARTIFACTS, BASE_URL, CHROMIUM, SKIP_REASON, launch, watchErrors } from "./support.ts";
-import { markerOf, plotted, scrollThroughCharts } from "./chartsSupport.ts";
+import { markerOf, plotted, scrollThroughCharts, settledBox } from "./chartsSupport.ts";
 
 const IDS = FIGURES.map((f) => f.id);
 const expectedTraces = Object.fromEntries(FIGURES.map((f) => [f.id, f.build(DEFAULTS, computeDesign(DEFAULTS)).data.length]));
@@ -69,6 +69,39 @@ describe.skipIf(CHROMIUM === null)(`chart panel (${CHROMIUM === null ? SKIP_REAS
     await page.close();
   });
 
+  test("an edit patches the drawn SVG at once, exactly as Plotly then redraws it, and Plotly's state catches up", async () => {
+    const { page, errors } = await open();
+    const svg = (id: string) => page.evaluate((fig) => {
+      const root = document.querySelector(`[data-figure="${fig}"] .js-plotly-plot`);
+      const attrs = (sel: string, a: string) => [...(root?.querySelectorAll(sel) ?? [])].map((e) => e.getAttribute(a));
+      return { lines: attrs(".scatterlayer path.js-line", "d"), points: attrs(".scatterlayer path.point", "transform") };
+    }, id);
+    const nextFrame = () => page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => setTimeout(r, 0))));
+    // Every edit a new value, so Plotly's state before it (whichever edit it caught up with) differs.
+    for (const [id, warm, m] of [["3", "2.45", "2.4"], ["4", "2.35", "2.3"], ["6", "2.25", "2.2"]] as const) {
+      await page.locator(`[data-figure="${id}"]`).scrollIntoViewIfNeeded();
+      await page.waitForTimeout(300);
+      // The first edit of a burst may grow an axis (a full redraw); the next one is a patch.
+      await page.fill("input[name=m]", warm);
+      await page.waitForTimeout(50);
+      const before = await svg(id);
+      const plottedBefore = await markerOf(page, id);
+      await page.fill("input[name=m]", m);
+      await nextFrame();
+      const patched = await svg(id);
+      // On screen the curves moved, while Plotly still holds the old data (hover catches up later).
+      expect(patched, `Fig. ${id} redrawn`).not.toEqual(before);
+      expect(await markerOf(page, id), `Fig. ${id}: Plotly not called yet`).toEqual(plottedBefore);
+      // Reconciled after 150 ms without edits (the axes refit only after 700 ms).
+      await page.waitForTimeout(400);
+      expect(await markerOf(page, id), `Fig. ${id}: Plotly caught up`).not.toEqual(plottedBefore);
+      // Plotly's own drawing of the new data: the same path strings and marker positions.
+      expect(await svg(id), `Fig. ${id}: patch = Plotly`).toEqual(patched);
+    }
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
   test("a sweep range typed in a chart is validated at the field and redraws the chart", async () => {
     const { page } = await open();
     await page.fill('[data-figure="3"] input[name="f3-to"]', "300");
@@ -102,19 +135,12 @@ describe.skipIf(CHROMIUM === null)(`chart panel (${CHROMIUM === null ? SKIP_REAS
       return [...gd.layout.yaxis.range];
     });
     // Zoom as a user does: drag a box on the plot area; reset with a double click.
-    const box = async () => {
-      const b = await page.locator("[data-figure='4'] .nsewdrag").first().boundingBox();
-      if (b === null) throw new Error("no plot area");
-      return b;
-    };
-    const b = await box();
     await page.locator("[data-figure='4']").scrollIntoViewIfNeeded();
-    const b2 = await box();
+    const b2 = await settledBox(page, "[data-figure='4'] .nsewdrag");
     await page.mouse.move(b2.x + b2.width * 0.3, b2.y + b2.height * 0.3);
     await page.mouse.down();
     await page.mouse.move(b2.x + b2.width * 0.6, b2.y + b2.height * 0.6, { steps: 8 });
     await page.mouse.up();
-    void b;
     await expect.poll(async () => (await yRange())[1], { timeout: 5000 }).toBeLessThan(300);
     const zoomed = await yRange();
     await page.fill("input[name=m]", "3");

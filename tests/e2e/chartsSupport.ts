@@ -30,3 +30,19 @@ export async function scrollThroughCharts(page: Page): Promise<void> {
     await page.waitForTimeout(30);
   }
 }
+
+/**
+ * The box of the first element matching `selector` once it stops moving (two reads
+ * 100 ms apart agree): cards scrolled in are laid out then, and may change size.
+ */
+export async function settledBox(page: Page, selector: string): Promise<{ x: number; y: number; width: number; height: number }> {
+  let last = "";
+  for (let i = 0; i < 50; i++) {
+    const b = await page.locator(selector).first().boundingBox();
+    const key = JSON.stringify(b);
+    if (b !== null && key === last) return b;
+    last = key;
+    await page.waitForTimeout(100);
+  }
+  throw new Error(`${selector} did not settle`);
+}

@@ -4,7 +4,10 @@ export interface LoopSlot {
   readonly id: FigureKey;
   readonly element: HTMLElement;
   visible: boolean;
+  /** The chart does not show the current design yet. */
   dirty: boolean;
+  /** The chart shows it, but Plotly's own state (hover, PNG) is behind: see patch.ts. */
+  stale: boolean;
 }
 
 /**
@@ -14,21 +17,38 @@ export interface LoopSlot {
 export interface BenchHook {
   drawn(id: FigureKey, at: number): void;
   frameEnd(at: number): void;
-  /** How a chart was updated (update.ts UpdateKind). */
+  /** How a chart was updated (update.ts UpdateKind, or "patch"). */
   update?(id: FigureKey, kind: string): void;
+  /** Plotly's state of the chart caught up with what it shows. */
+  reconciled?(id: FigureKey, at: number): void;
 }
 
 declare global {
   interface Window { __gpdBench?: BenchHook }
 }
 
-/** Time a frame may spend drawing charts after its first one, ms (the first is always drawn). */
+/**
+ * What a draw did: "done" (the chart shows the current design), "slow" (declined: the
+ * update needs a full Plotly redraw and `slow` was false), "skip" (cannot draw yet).
+ */
+export type DrawResult = "done" | "slow" | "skip";
+
+export interface Painter {
+  /** Brings the chart up to date; with slow false only if that is cheap (a patch). */
+  draw(slot: LoopSlot, slow: boolean): DrawResult;
+  /** Brings Plotly's state up to date with a stale chart. */
+  reconcile(slot: LoopSlot): void;
+}
+
+/** Time a frame may spend on full redraws after its first one, ms (the first is always drawn). */
 const FRAME_BUDGET_MS = 8;
 /** Idle time left below which an idle callback stops drawing, ms. */
 const IDLE_MIN_MS = 6;
 /** Time one idle slice may take where requestIdleCallback is missing (room for one chart), ms. */
 const IDLE_FALLBACK_MS = 20;
 const IDLE_TIMEOUT_MS = 400;
+/** Stale charts are reconciled once no edit came for this long (not between the frames of a drag), ms. */
+const RECONCILE_QUIET_MS = 150;
 /** Charts this close to the viewport count as visible. */
 const NEAR_VIEWPORT = "300px 0px";
 
@@ -52,47 +72,73 @@ function cancelIdle(id: number): void {
 
 export interface RenderLoop {
   invalidate(): void;
+  /** Reconciles the slot at once if it is stale (before the user hovers or exports it). */
+  reconcileNow(slot: LoopSlot): void;
   dispose(): void;
 }
 
+/** Visible slots first, each group in page order. */
+const byVisibility = (slots: readonly LoopSlot[]) => [...slots.filter((s) => s.visible), ...slots.filter((s) => !s.visible)];
+
 /**
- * Coalesces changes into ≤ 1 render per animation frame. Visible (or nearly visible)
- * dirty charts are drawn first, as many per frame as fit the budget; off-screen ones
- * when they scroll in, or in idle time.
+ * Coalesces changes into ≤ 1 render per animation frame. A frame first makes every
+ * cheap update (patches, visible charts first), and paints them; charts that need a
+ * full Plotly redraw follow, visible ones in the next frames (as many as fit the
+ * budget), off-screen ones when they scroll in or in idle time. Stale charts are
+ * reconciled in idle time once the edits pause.
  */
-export function createRenderLoop(slots: readonly LoopSlot[], draw: (slot: LoopSlot) => boolean): RenderLoop {
+export function createRenderLoop(slots: readonly LoopSlot[], painter: Painter): RenderLoop {
   let frame = 0;
   let idle = 0;
-  const drawSlot = (s: LoopSlot): void => {
-    if (!draw(s)) return;
+  let lastEdit = 0;
+  let quiet = 0;
+  const tryDraw = (s: LoopSlot, slow: boolean): boolean => {
+    if (painter.draw(s, slow) !== "done") return false;
     s.dirty = false;
     window.__gpdBench?.drawn(s.id, performance.now());
+    return true;
+  };
+  const reconcile = (s: LoopSlot): void => {
+    painter.reconcile(s);
+    s.stale = false;
+    window.__gpdBench?.reconciled?.(s.id, performance.now());
   };
   const onFrame = (): void => {
     frame = 0;
-    const t0 = performance.now();
-    for (const s of slots) {
-      if (!s.visible || !s.dirty) continue;
-      if (performance.now() - t0 > FRAME_BUDGET_MS) break;
-      drawSlot(s);
+    let cheap = false;
+    for (const s of slots) if (s.visible && s.dirty && tryDraw(s, false)) cheap = true;
+    if (!cheap) {
+      const t0 = performance.now();
+      for (const s of slots) {
+        if (!s.visible || !s.dirty) continue;
+        if (performance.now() - t0 > FRAME_BUDGET_MS) break;
+        tryDraw(s, true);
+      }
     }
     window.__gpdBench?.frameEnd(performance.now());
     schedule();
   };
   const onIdle = (deadline: IdleDeadline): void => {
     idle = 0;
-    for (const s of slots) {
+    const calm = performance.now() - lastEdit >= RECONCILE_QUIET_MS;
+    for (const s of byVisibility(slots)) {
       if (frame !== 0 || deadline.timeRemaining() < IDLE_MIN_MS) break;
-      if (s.dirty && !s.visible) drawSlot(s);
+      if (s.dirty && !s.visible) tryDraw(s, true);
+      else if (s.stale && !s.dirty && calm) reconcile(s);
     }
     schedule();
   };
   function schedule(): void {
     if (slots.some((s) => s.dirty && s.visible)) {
       if (frame === 0) frame = requestAnimationFrame(onFrame);
-    } else if (slots.some((s) => s.dirty) && idle === 0) {
-      idle = whenIdle(onIdle);
+      return;
     }
+    if (idle !== 0) return;
+    if (slots.some((s) => s.dirty)) { idle = whenIdle(onIdle); return; }
+    if (!slots.some((s) => s.stale)) return;
+    const wait = RECONCILE_QUIET_MS - (performance.now() - lastEdit);
+    if (wait <= 0) idle = whenIdle(onIdle);
+    else if (quiet === 0) quiet = window.setTimeout(() => { quiet = 0; schedule(); }, wait);
   }
   const byElement = new Map(slots.map((s) => [s.element, s]));
   const io = new IntersectionObserver((entries) => {
@@ -101,7 +147,8 @@ export function createRenderLoop(slots: readonly LoopSlot[], draw: (slot: LoopSl
   }, { rootMargin: NEAR_VIEWPORT });
   for (const s of slots) io.observe(s.element);
   return {
-    invalidate() { for (const s of slots) s.dirty = true; schedule(); },
-    dispose() { io.disconnect(); cancelAnimationFrame(frame); if (idle !== 0) cancelIdle(idle); },
+    invalidate() { lastEdit = performance.now(); for (const s of slots) s.dirty = true; schedule(); },
+    reconcileNow(s) { if (s.stale && !s.dirty) reconcile(s); },
+    dispose() { io.disconnect(); cancelAnimationFrame(frame); if (idle !== 0) cancelIdle(idle); clearTimeout(quiet); },
   };
 }

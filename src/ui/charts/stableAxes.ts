@@ -10,34 +10,39 @@ export interface Shown {
   zoomed: boolean;
 }
 
-/** Headroom added on the side the data grew past, as a fraction of the data's range. */
-const HEADROOM = 0.25;
-/** The range shrinks back to the data once the data fills less than this fraction of it. */
-const SHRINK = 0.5;
+/**
+ * While the user edits, a range the data outgrows grows by this fraction of the span
+ * the data and the old range cover together: 1 doubles it, so a drag over a quantity
+ * that grows like m² rescales the axis about once per factor √2 of m, not every edit.
+ */
+const GROW = 1;
 
 /**
- * The range to show: prev while next (the build's fitted range) lies inside it and fills
- * at least SHRINK of it; else next, with HEADROOM on a side that grew. A range that stays
- * put lets an edit redraw only the traces (see update.ts), and the axis does not jitter.
+ * The range to show. Settled (no edit for a moment, or the first draw): the build's
+ * fitted range, so a design always ends on the same axes. During a burst of edits:
+ * prev while next (the fitted range) lies inside it, never shrinking (that would
+ * redraw every chart's axes on every edit back); a side the data passed grows by
+ * GROW. A range that stays put lets an edit redraw only the traces (update.ts).
  */
-export function stabilize(prev: Range | null, next: Range): Range {
-  if (prev === null) return next;
+export function stabilize(prev: Range | null, next: Range, settled: boolean): Range {
+  if (prev === null || settled) return next;
   const [p0, p1] = prev;
   const [n0, n1] = next;
-  const span = n1 - n0;
-  if (n0 >= p0 && n1 <= p1) return span >= SHRINK * (p1 - p0) ? prev : next;
-  const lo = n0 < p0 ? n0 - HEADROOM * span : n0;
-  const hi = n1 > p1 ? n1 + HEADROOM * span : n1;
-  return [n0 >= 0 && lo < 0 ? 0 : lo, hi];
+  if (n0 >= p0 && n1 <= p1) return prev;
+  const span = Math.max(p1, n1) - Math.min(p0, n0);
+  // A quantity that is never negative gets a zero floor instead of a negative pad.
+  const lo = n0 < p0 ? (n0 >= 0 ? Math.max(0, n0 - GROW * span) : n0 - GROW * span) : p0;
+  const hi = n1 > p1 ? n1 + GROW * span : p1;
+  return [lo, hi];
 }
 
 /** The figure with its y range stabilized against what the chart showed before (prev). */
-export function stableAxes(fig: Figure, prev: Shown | null): { figure: Figure; axes: Shown } {
+export function stableAxes(fig: Figure, prev: Shown | null, settled: boolean): { figure: Figure; axes: Shown } {
   const { uirevision, yaxis } = fig.layout;
   const same = prev !== null && prev.uirevision === uirevision;
   const next = yaxis.range ?? null;
   const zoomed = same && prev.zoomed;
-  const y = next === null ? null : zoomed ? prev.y ?? next : stabilize(same ? prev.y : null, next);
+  const y = next === null ? null : zoomed ? prev.y ?? next : stabilize(same ? prev.y : null, next, settled);
   const axes: Shown = { uirevision, y, zoomed };
   if (y === null || y === next) return { figure: fig, axes };
   const stable: Axis = { ...yaxis, range: y, autorange: false };

@@ -49,7 +49,16 @@ function wrapLine(text: string, max: number): string {
   return lines.join("<br>");
 }
 
+/**
+ * Lines drawn through every point (Plotly's simplify drops near-collinear ones), so a
+ * patched chart (patch.ts) is exactly what Plotly draws; the curves have ≤ a few hundred points.
+ */
 function themeTrace(t: Trace, th: Theme): Trace {
+  const c = colourTrace(t, th);
+  return c.mode === "markers" ? c : { ...c, line: { ...c.line, simplify: false } };
+}
+
+function colourTrace(t: Trace, th: Theme): Trace {
   switch (t.meta.role) {
     case "gap": return { ...t, marker: { ...t.marker, color: th.error, line: { color: th.error, width: 1.5 } } };
     case "limit": return { ...t, line: { ...t.line, color: th.muted } };

@@ -104,7 +104,9 @@ export function applyUpdate(
   plotly: PlotlyApi, gd: HTMLElement, prev: Figure | null, u: Update, config: Partial<PlotlyTypes.Config>,
 ): Figure {
   const data = (f: Figure) => f.data as unknown as Data;
-  const layout = (f: Figure) => f.layout as unknown as PLayout;
+  // Plotly keeps the layout it is given and writes into it (a resize deletes its height,
+  // a zoom sets ranges): it gets a copy, so the figures compared here stay as built.
+  const layout = (f: Figure) => structuredClone(f.layout) as unknown as PLayout;
   switch (u.kind) {
     case "none": return prev ?? u.figure;
     case "new": void plotly.react(gd, data(u.figure), layout(u.figure), config); return u.figure;

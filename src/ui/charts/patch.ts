@@ -1,0 +1,112 @@
+import type { Figure, Num, Trace } from "../../charts/types.ts";
+
+/**
+ * The fast path of a data-only edit: the new x, y written straight into the SVG that
+ * Plotly drew (line paths and marker positions), with Plotly's own axis mapping
+ * (c2p, which rounds to 0.01 px), so the result is what Plotly itself would draw for
+ * traces with `line.simplify: false` (a browser test compares the two). It skips
+ * Plotly's per-call work (supplyDefaults of the whole figure, calc, diff: ≈ 4 ms a
+ * chart); Plotly's own state (hover, PNG export) is brought up to date later, in idle
+ * time, by a real Plotly.react (see panel.ts). Anything the fast path does not cover
+ * (a gap that opens or closes, a marker that appears, a step line, a missing node)
+ * makes it decline before it writes, and the caller falls back to Plotly.react.
+ */
+
+/** The parts of a Plotly axis the patch reads (Plotly internals, stable since v1). */
+interface AxisLike {
+  c2p(v: number): number;
+  range: readonly [number, number];
+}
+
+interface TraceGroup extends SVGGElement {
+  __data__?: readonly [{ trace?: { index?: number } }];
+}
+
+interface PlotRoot extends HTMLElement {
+  _fullLayout?: Record<string, unknown>;
+}
+
+type Write = () => void;
+
+function axisOf(gd: PlotRoot, key: string): AxisLike | null {
+  const a = gd._fullLayout?.[key] as Partial<AxisLike> | undefined;
+  return a !== undefined && typeof a.c2p === "function" && Array.isArray(a.range) ? (a as AxisLike) : null;
+}
+
+/** Trace index → its `g.trace` element, from the calcdata Plotly binds to each group. */
+function traceGroups(gd: HTMLElement): Map<number, TraceGroup> {
+  const out = new Map<number, TraceGroup>();
+  for (const g of gd.querySelectorAll<TraceGroup>(".scatterlayer > g.trace")) {
+    const i = g.__data__?.[0]?.trace?.index;
+    if (typeof i === "number") out.set(i, g);
+  }
+  return out;
+}
+
+const finite = (v: Num | undefined): v is number => typeof v === "number" && Number.isFinite(v);
+
+/** Pixel points of the trace, split into runs at gaps (connectgaps: false), like Plotly's linePoints. */
+function segments(t: Trace, xa: AxisLike, ya: AxisLike): [number, number][][] {
+  const out: [number, number][][] = [];
+  let run: [number, number][] | null = null;
+  const n = Math.min(t.x.length, t.y.length);
+  for (let i = 0; i < n; i++) {
+    const x = t.x[i];
+    const y = t.y[i];
+    if (!finite(x) || !finite(y)) { run = null; continue; }
+    if (run === null) { run = []; out.push(run); }
+    run.push([xa.c2p(x), ya.c2p(y)]);
+  }
+  return out;
+}
+
+const within = (v: number, r: readonly [number, number]) => v >= Math.min(r[0], r[1]) && v <= Math.max(r[0], r[1]);
+
+/** The writes that redraw trace t in group g, or null where the DOM does not match t's shape. */
+function traceWrites(t: Trace, g: TraceGroup, xa: AxisLike, ya: AxisLike): Write[] | null {
+  if (t.line?.shape !== undefined && t.line.shape !== "linear") return null;
+  const segs = segments(t, xa, ya);
+  const writes: Write[] = [];
+  if (t.mode !== "markers") {
+    const paths = g.querySelectorAll<SVGPathElement>(":scope > g.lines > path.js-line");
+    if (paths.length !== segs.length) return null;
+    segs.forEach((s, k) => { const p = paths[k]; const d = `M${s.join("L")}`; writes.push(() => p?.setAttribute("d", d)); });
+  }
+  if (t.mode !== "lines") {
+    const points = g.querySelectorAll<SVGPathElement>(":scope > g.points > path.point");
+    const data = t.x.flatMap((x, i) => { const y = t.y[i]; return finite(x) && finite(y) ? [[x, y] as const] : []; });
+    if (points.length !== data.length) return null;
+    data.forEach(([x, y], k) => {
+      const p = points[k];
+      const transform = `translate(${xa.c2p(x)},${ya.c2p(y)})`;
+      const shown = within(x, xa.range) && within(y, ya.range);
+      writes.push(() => { p?.setAttribute("transform", transform); if (shown) p?.removeAttribute("display"); else p?.setAttribute("display", "none"); });
+    });
+  }
+  return writes;
+}
+
+/**
+ * Redraws the traces of `next` that differ from `shown` (the figure on screen, with the
+ * same layout) by writing their SVG; true when it did. Writes nothing and returns
+ * false where it cannot (Plotly not drawn yet, a trace whose shape changed).
+ */
+export function patchTraces(gd: HTMLElement, shown: Figure, next: Figure): boolean {
+  const root = gd as PlotRoot;
+  const xa = axisOf(root, "xaxis");
+  if (xa === null || next.data.length !== shown.data.length) return false;
+  const groups = traceGroups(gd);
+  const writes: Write[] = [];
+  for (const [i, t] of next.data.entries()) {
+    const old = shown.data[i];
+    if (old === t || (old?.x === t.x && old.y === t.y)) continue;
+    const g = groups.get(i);
+    const ya = axisOf(root, t.yaxis === "y2" ? "yaxis2" : "yaxis");
+    if (g === undefined || ya === null) return false;
+    const w = traceWrites(t, g, xa, ya);
+    if (w === null) return false;
+    writes.push(...w);
+  }
+  for (const w of writes) w();
+  return true;
+}

@@ -22,12 +22,15 @@ function rows(t: Trace): string[][] {
 
 /**
  * The plotted numbers of a figure as CSV (long format: one row per point of
- * every trace, full precision; a gap has an empty y and its reason).
+ * every trace, full precision; a gap has an empty y and its reason). A first line
+ * "# title — caption" says what was plotted for which design (the caption quotes the
+ * design's values, e.g. V's shifts); read it with e.g. pandas' comment="#".
  */
 export function figureCsv(fig: Figure): string {
   const xTitle = fig.layout.xaxis.title?.text ?? "x";
   const yTitle = fig.layout.yaxis.title?.text ?? "y";
   const header = ["curve", xTitle, yTitle, "note"];
   const lines = [header, ...fig.data.flatMap(rows)];
-  return `${lines.map((r) => r.map(field).join(",")).join("\r\n")}\r\n`;
+  const about = `# ${fig.layout.title.text} — ${fig.layout.title.subtitle.text}`.replace(/[\r\n]+/g, " ");
+  return `${about}\r\n${lines.map((r) => r.map(field).join(",")).join("\r\n")}\r\n`;
 }

@@ -37,8 +37,9 @@ export const fig08: FigureSpec = {
     const x1 = xs[xs.length - 1] ?? range.to;
     return fitAxes([
       ...curves.map((c) => curveTrace(c, ALPHA)),
-      levelTrace(`design z₁ = ${p.z1}`, "limit", ALPHA, Z_MIN, x0, x1, p.z1),
+      // The value is in the caption, not the name (a changing name redraws the whole chart).
+      levelTrace("design z₁", "limit", ALPHA, Z_MIN, x0, x1, p.z1),
       markerTrace(marks, ALPHA, Z_MIN), gapTrace(curves, ALPHA),
-    ], figureLayout({ title, caption, x: ALPHA, y: Z_MIN, uirevision: `8:${range.from}~${range.to}` }));
+    ], figureLayout({ title, caption: `${caption}; design z₁ = ${p.z1}`, x: ALPHA, y: Z_MIN, uirevision: `8:${range.from}~${range.to}` }));
   },
 };

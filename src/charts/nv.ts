@@ -28,10 +28,15 @@ export interface NvConfig {
   readonly notes?: readonly string[];
 }
 
-/** Names of the two gearings, with the design's shifts. */
-export function gearingNames(p: Params): { N: string; V: string } {
-  return { N: "N: standard, x₁ = x₂ = 0", V: `V: design, x₁ = ${fmt(p.x1)}, x₂ = ${fmt(p.x2)}` };
-}
+/**
+ * Names of the two gearings. V's shifts are not in its name (a legend entry is layout
+ * for Plotly: a name that changed with x₁ would redraw the whole chart on every edit);
+ * the caption quotes them (vShifts).
+ */
+export const GEARING_NAMES = { N: "N: standard, x₁ = x₂ = 0", V: "V: design shifts x₁, x₂" } as const;
+
+/** The design's shifts, as the caption of an N/V figure quotes them. */
+export const vShifts = (p: Params): string => `V: x₁ = ${fmt(p.x1)}, x₂ = ${fmt(p.x2)}`;
 
 /** The swept value of the current design. */
 export function designX(p: Params, kind: SweepKind): number {
@@ -48,7 +53,7 @@ export function buildNv(c: NvConfig, p: Params, result: DesignCore, ranges: Figu
   const x0 = designX(p, c.kind);
   const xs = sweepGrid(rangeSpec(c.figure), range, x0, c.segments);
   const rule = ruleOf(c);
-  const names = gearingNames(p);
+  const names = GEARING_NAMES;
   const n: Curve = { name: names.N, role: "N", y: c.y, line: { color: COLOR_N, dash: "dash" },
     samples: samplesOf(sweepCores({ ...p, x1: 0, x2: 0 }, c.kind, xs), rule) };
   const v: Curve = { name: names.V, role: "V", y: c.y, line: { color: COLOR_V },
@@ -61,7 +66,7 @@ export function buildNv(c: NvConfig, p: Params, result: DesignCore, ranges: Figu
     curveTrace(n, c.x), curveTrace(v, c.x), ...(c.extra?.(first, last) ?? []),
     markerTrace([{ x: x0, y: marked }], c.x, c.y), gapTrace([n, v], c.x),
   ], figureLayout({
-    title: c.title, caption: c.caption, x: c.x, y: c.y,
+    title: c.title, caption: `${c.caption}; ${vShifts(p)}`, x: c.x, y: c.y,
     uirevision: `${c.figure}:${range.from}~${range.to}`, ...(c.notes === undefined ? {} : { notes: c.notes }),
   }));
 }

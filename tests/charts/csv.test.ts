@@ -11,9 +11,11 @@ describe("figureCsv()", () => {
     const p = preset("paperV");
     const r = computeDesign(p);
     const fig = fig03.build(p, r);
-    const lines = figureCsv(fig).trimEnd().split("\r\n");
+    const [about, ...lines] = figureCsv(fig).trimEnd().split("\r\n");
+    // The design's shifts are in the caption (first line), not in the curve's name.
+    expect(about).toBe("# Fig. 3 · Flow Q against the number of teeth z₁ (z₂ − z₁ kept) — [P] Figure 3: Inflow dependency on the number of cogs; V: x₁ = −0.08, x₂ = −0.08");
     expect(lines[0]).toBe("curve,Teeth of gear 1 z₁,Flow Q (l/min),note");
-    expect(lines).toContain(`"V: design, x₁ = −0.08, x₂ = −0.08",13,${r.pump.flow},`);
+    expect(lines).toContain(`"V: design shifts x₁, x₂",13,${r.pump.flow},`);
     expect(lines).toContain(`Current design,13,${r.pump.flow},`);
     expect(lines.length - 1).toBe(fig.data.reduce((n, t) => n + t.x.length, 0));
   });

@@ -64,7 +64,29 @@ describe.skipIf(CHROMIUM === null)(`chart panel (${CHROMIUM === null ? SKIP_REAS
     expect(csv).toContain(`Current design,${marker?.x[0]},${marker?.y[0]},`);
     const v = traces.find((t) => t.name.startsWith("V:"));
     for (let i = 0; i < (v?.x.length ?? 0); i += 7) expect(csv).toContain(`,${v?.x[i]},${v?.y[i] ?? ""},`);
-    expect(csv.trimEnd().split("\r\n")).toHaveLength(1 + traces.reduce((n, t) => n + t.x.length, 0));
+    // A "# title — caption" line, the header, one row per plotted point.
+    expect(csv).toMatch(/^# Fig\. 3 · /);
+    expect(csv.trimEnd().split("\r\n")).toHaveLength(2 + traces.reduce((n, t) => n + t.x.length, 0));
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  test("the PNG button downloads the chart as shown, drawn with its title (which the page shows as HTML)", async () => {
+    const { page, errors } = await open();
+    const card = page.locator('[data-figure="3"]');
+    await card.scrollIntoViewIfNeeded();
+    await card.hover();
+    const [download] = await Promise.all([
+      page.waitForEvent("download"),
+      card.locator('.modebar-btn[data-title="Download plot as a PNG (with its title)"]').click(),
+    ]);
+    expect(download.suggestedFilename()).toBe("gear-pump-fig03.png");
+    const png = readFileSync(await download.path());
+    expect(png.subarray(1, 4).toString("latin1")).toBe("PNG");
+    // IHDR: width and height at scale 2 of the plot box; taller than the page's plot, by the title lines.
+    const plotBox = await settledBox(page, '[data-figure="3"] .chart-plot');
+    expect(Math.abs(png.readUInt32BE(16) - 2 * plotBox.width)).toBeLessThanOrEqual(2);
+    expect(png.readUInt32BE(20)).toBeGreaterThan(2 * plotBox.height);
     expect(errors).toEqual([]);
     await page.close();
   });
@@ -78,23 +100,25 @@ describe.skipIf(CHROMIUM === null)(`chart panel (${CHROMIUM === null ? SKIP_REAS
     }, id);
     const nextFrame = () => page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => setTimeout(r, 0))));
     // Every edit a new value, so Plotly's state before it (whichever edit it caught up with) differs.
-    for (const [id, warm, m] of [["3", "2.45", "2.4"], ["4", "2.35", "2.3"], ["6", "2.25", "2.2"]] as const) {
+    // Fig. 9 at x1 0.5 → 0.3: gaps close, so the patch adds markers (clones of the drawn ones).
+    const cases = [["3", "m", "2.45", "2.4"], ["4", "m", "2.35", "2.3"], ["6", "m", "2.25", "2.2"], ["9", "x1", "0.5", "0.3"]] as const;
+    for (const [id, field, warm, value] of cases) {
       await page.locator(`[data-figure="${id}"]`).scrollIntoViewIfNeeded();
       await page.waitForTimeout(300);
       // The first edit of a burst may grow an axis (a full redraw); the next one is a patch.
-      await page.fill("input[name=m]", warm);
+      await page.fill(`input[name=${field}]`, warm);
       await page.waitForTimeout(50);
       const before = await svg(id);
-      const plottedBefore = await markerOf(page, id);
-      await page.fill("input[name=m]", m);
+      const plottedBefore = await plotted(page, id);
+      await page.fill(`input[name=${field}]`, value);
       await nextFrame();
       const patched = await svg(id);
       // On screen the curves moved, while Plotly still holds the old data (hover catches up later).
       expect(patched, `Fig. ${id} redrawn`).not.toEqual(before);
-      expect(await markerOf(page, id), `Fig. ${id}: Plotly not called yet`).toEqual(plottedBefore);
+      expect(await plotted(page, id), `Fig. ${id}: Plotly not called yet`).toEqual(plottedBefore);
       // Reconciled after 150 ms without edits (the axes refit only after 700 ms).
       await page.waitForTimeout(400);
-      expect(await markerOf(page, id), `Fig. ${id}: Plotly caught up`).not.toEqual(plottedBefore);
+      expect(await plotted(page, id), `Fig. ${id}: Plotly caught up`).not.toEqual(plottedBefore);
       // Plotly's own drawing of the new data: the same path strings and marker positions.
       expect(await svg(id), `Fig. ${id}: patch = Plotly`).toEqual(patched);
     }

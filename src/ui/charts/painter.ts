@@ -5,11 +5,10 @@ import type { Figure, FigureKey } from "../../charts/types.ts";
 import type { Store } from "../../state/store.ts";
 import type { ChartCard } from "./card.ts";
 import { patchTraces } from "./patch.ts";
-import { plotConfig, type PlotlyApi } from "./plotly.ts";
+import { plotConfig, toPlotly, type PlotlyApi } from "./plotly.ts";
 import type { DrawResult, LoopSlot, Painter } from "./renderLoop.ts";
 import { stableAxes, type Shown } from "./stableAxes.ts";
-import type { Theme } from "./theme.ts";
-import { themeFigure } from "./theme.ts";
+import { captionOf, themeFigure, type Theme } from "./theme.ts";
 import { applyUpdate, planUpdate } from "./update.ts";
 
 /** The design of the current params, computed once per params object. */
@@ -56,16 +55,29 @@ export interface ChartPainter extends Painter {
 export function createPainter(env: PainterEnv): ChartPainter {
   const design = designCache();
   const state = new Map<FigureKey, ChartState>();
-  const configs = new Map(env.cards.map((c) => [c.id, plotConfig(c.id)]));
   const cardOf = (id: FigureKey) => env.cards.find((c) => c.id === id);
   const build = (card: ChartCard): Figure => {
     const { params, ranges } = env.store.get();
     return card.spec.build(params, design(params), ranges);
   };
+  /** The PNG of a chart as shown (the user's zoom included), with its title and notes drawn. */
+  const png = (plotly: PlotlyApi, card: ChartCard): void => {
+    const width = env.width(card);
+    const fig = themeFigure(build(card), env.theme(), width, true);
+    const seen = (card.plot as HTMLElement & { layout?: Record<string, { range?: unknown } | undefined> }).layout;
+    const range = (key: "xaxis" | "yaxis") => {
+      const r = seen?.[key]?.range;
+      return Array.isArray(r) && r.length === 2 ? { ...fig.layout[key], range: [Number(r[0]), Number(r[1])] as const } : fig.layout[key];
+    };
+    const shown = toPlotly({ data: fig.data, layout: { ...fig.layout, xaxis: range("xaxis"), yaxis: range("yaxis") } });
+    const height = Number((fig.layout as { height?: number }).height ?? 450);
+    void plotly.downloadImage(shown, { format: "png", filename: `gear-pump-fig${card.id.padStart(2, "0")}`, width, height, scale: 2 });
+  };
   const react = (plotly: PlotlyApi, card: ChartCard, from: ChartState | undefined, to: Figure): Figure => {
     const u = planUpdate(from?.plotted ?? null, to);
     window.__gpdBench?.update?.(card.id, u.kind);
-    return applyUpdate(plotly, card.plot, from?.plotted ?? null, u, configs.get(card.id) ?? {});
+    // The config is read at the first draw only (applyUpdate), so one closure a chart.
+    return applyUpdate(plotly, card.plot, from?.plotted ?? null, u, from === undefined ? plotConfig(plotly, () => png(plotly, card)) : {});
   };
   return {
     build,
@@ -75,12 +87,14 @@ export function createPainter(env: PainterEnv): ChartPainter {
       const card = cardOf(slot.id);
       if (plotly === null || card === undefined) return "skip";
       const before = state.get(card.id);
-      const themed = themeFigure(build(card), env.theme(), env.width(card));
+      const built = build(card);
+      const themed = themeFigure(built, env.theme(), env.width(card));
       const { figure, axes } = stableAxes(themed, before?.axes ?? null, env.settled());
       if (before !== undefined) {
         const u = planUpdate(before.shown, figure);
-        if (u.kind === "none") { before.axes = axes; return "done"; }
+        if (u.kind === "none") { before.axes = axes; card.setCaption(captionOf(built)); return "done"; }
         if (u.kind === "data" && patchTraces(card.plot, before.shown, u.figure)) {
+          card.setCaption(captionOf(built));
           Object.assign(before, { shown: u.figure, axes });
           slot.stale = true;
           window.__gpdBench?.update?.(card.id, "patch");
@@ -89,6 +103,7 @@ export function createPainter(env: PainterEnv): ChartPainter {
       }
       if (!slow) return "slow";
       const plotted = react(plotly, card, before, figure);
+      card.setCaption(captionOf(built));
       state.set(card.id, { plotted, shown: plotted, axes });
       slot.stale = false;
       if (before === undefined) env.onFirstDraw(card);

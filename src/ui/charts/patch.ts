@@ -6,10 +6,11 @@ import type { Figure, Num, Trace } from "../../charts/types.ts";
  * (c2p, which rounds to 0.01 px), so the result is what Plotly itself would draw for
  * traces with `line.simplify: false` (a browser test compares the two). It skips
  * Plotly's per-call work (supplyDefaults of the whole figure, calc, diff: ≈ 4 ms a
- * chart); Plotly's own state (hover, PNG export) is brought up to date later, in idle
- * time, by a real Plotly.react (see panel.ts). Anything the fast path does not cover
- * (a gap that opens or closes, a marker that appears, a step line, a missing node)
- * makes it decline before it writes, and the caller falls back to Plotly.react.
+ * chart); Plotly's own state (hover) is brought up to date later, in idle time, by a
+ * real Plotly.react (see painter.ts). A gap that opens or closes adds or removes line
+ * segments and markers (clones of the ones drawn). What the fast path does not cover
+ * (a step line, a trace with nothing drawn to clone, a missing node) makes it decline
+ * before it writes, and the caller falls back to Plotly.react.
  */
 
 /** The parts of a Plotly axis the patch reads (Plotly internals, stable since v1). */
@@ -62,20 +63,38 @@ function segments(t: Trace, xa: AxisLike, ya: AxisLike): [number, number][][] {
 
 const within = (v: number, r: readonly [number, number]) => v >= Math.min(r[0], r[1]) && v <= Math.max(r[0], r[1]);
 
+/**
+ * n elements like the ones in `have`: the existing ones first, then clones of the last
+ * (Plotly styles them inline, so a clone looks the same); surplus ones are removed when
+ * the writes run. Null when there is none to clone.
+ */
+function resized<E extends Element>(have: NodeListOf<E>, n: number, writes: Write[]): E[] | null {
+  const els = [...have];
+  const last = els.at(-1);
+  if (n > els.length && last === undefined) return null;
+  for (let k = els.length; k < n; k++) {
+    const c = last?.cloneNode(true) as E;
+    els.push(c);
+    writes.push(() => last?.parentNode?.appendChild(c));
+  }
+  for (const extra of els.splice(n)) writes.push(() => extra.remove());
+  return els;
+}
+
 /** The writes that redraw trace t in group g, or null where the DOM does not match t's shape. */
 function traceWrites(t: Trace, g: TraceGroup, xa: AxisLike, ya: AxisLike): Write[] | null {
   if (t.line?.shape !== undefined && t.line.shape !== "linear") return null;
-  const segs = segments(t, xa, ya);
   const writes: Write[] = [];
   if (t.mode !== "markers") {
-    const paths = g.querySelectorAll<SVGPathElement>(":scope > g.lines > path.js-line");
-    if (paths.length !== segs.length) return null;
+    const segs = segments(t, xa, ya);
+    const paths = resized(g.querySelectorAll<SVGPathElement>(":scope > g.lines > path.js-line"), segs.length, writes);
+    if (paths === null) return null;
     segs.forEach((s, k) => { const p = paths[k]; const d = `M${s.join("L")}`; writes.push(() => p?.setAttribute("d", d)); });
   }
   if (t.mode !== "lines") {
-    const points = g.querySelectorAll<SVGPathElement>(":scope > g.points > path.point");
     const data = t.x.flatMap((x, i) => { const y = t.y[i]; return finite(x) && finite(y) ? [[x, y] as const] : []; });
-    if (points.length !== data.length) return null;
+    const points = resized(g.querySelectorAll<SVGPathElement>(":scope > g.points > path.point"), data.length, writes);
+    if (points === null) return null;
     data.forEach(([x, y], k) => {
       const p = points[k];
       const transform = `translate(${xa.c2p(x)},${ya.c2p(y)})`;

@@ -25,12 +25,16 @@ export function toPlotly(fig: Figure): { data: PlotlyTypes.Data[]; layout: Parti
   };
 }
 
-/** Plotly config of every chart: modebar with PNG download, no logo, resizes with its box. */
-export function plotConfig(id: string): Partial<PlotlyTypes.Config> {
+/**
+ * Plotly config of every chart: modebar without the logo, resizes with its box. The
+ * PNG button is our own (`png`): the page shows titles and notes as HTML above the
+ * chart, so the picture is drawn from a figure that has them (see theme.ts).
+ */
+export function plotConfig(plotly: PlotlyApi, png: () => void): Partial<PlotlyTypes.Config> {
   return {
     displaylogo: false,
     responsive: true,
-    modeBarButtonsToRemove: ["select2d", "lasso2d", "autoScale2d"],
-    toImageButtonOptions: { format: "png", filename: `gear-pump-fig${id.padStart(2, "0")}`, scale: 2 },
+    modeBarButtonsToRemove: ["select2d", "lasso2d", "autoScale2d", "toImage"],
+    modeBarButtonsToAdd: [{ name: "png", title: "Download plot as a PNG (with its title)", icon: plotly.Icons.camera, click: png }],
   };
 }

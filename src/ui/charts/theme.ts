@@ -87,19 +87,42 @@ function axis(a: Layout["xaxis"], th: Theme) {
   return { ...a, type: "linear", gridcolor: th.grid, linecolor: th.border, zerolinecolor: th.border, automargin: true, ticklabeloverflow: "allow" };
 }
 
-/** Applies the page colours and wraps the titles for a chart widthPx wide. */
-export function themeFigure(fig: Figure, th: Theme, widthPx: number): Figure {
-  const title = wrapText(fig.layout.title.text, widthPx - 40, TITLE_PX);
-  const subtitle = wrapText(fig.layout.title.subtitle.text, widthPx - 40, SUBTITLE_PX);
+/** What the card shows above a chart, as text: title, subtitle (the paper's caption) and notes. */
+export interface Caption {
+  readonly title: string;
+  readonly subtitle: string;
+  readonly notes: readonly string[];
+}
+
+export function captionOf(fig: Figure): Caption {
+  return {
+    title: fig.layout.title.text,
+    subtitle: fig.layout.title.subtitle.text,
+    notes: fig.layout.annotations.flatMap((a) => a.text.split("<br>")),
+  };
+}
+
+/** Room above the plot area for Plotly's modebar, px (the titles are HTML above the chart). */
+const MODEBAR_PX = 30;
+
+/**
+ * Applies the page colours for a chart widthPx wide. On the page (titles false) the
+ * title, subtitle and notes are left to the card's HTML caption: they wrap like text,
+ * and an edit that changes them (they quote the design's values) stays a data-only
+ * update of the chart. For a PNG download (titles true) Plotly draws them, wrapped.
+ */
+export function themeFigure(fig: Figure, th: Theme, widthPx: number, titles = false): Figure {
+  const title = titles ? wrapText(fig.layout.title.text, widthPx - 40, TITLE_PX) : "";
+  const subtitle = titles ? wrapText(fig.layout.title.subtitle.text, widthPx - 40, SUBTITLE_PX) : "";
   const lines = title.split("<br>").length + subtitle.split("<br>").length;
   const rows = legendRows(fig, widthPx - 20);
-  const margin = { ...fig.layout.margin, t: 36 + lines * LINE_PX, b: X_AXIS_PX + rows * LINE_PX };
+  const margin = { ...fig.layout.margin, t: titles ? 44 + lines * LINE_PX : MODEBAR_PX, b: X_AXIS_PX + rows * LINE_PX };
   const layout = {
     ...fig.layout,
     height: PLOT_AREA_PX + margin.t + margin.b, margin,
     legend: { ...fig.layout.legend, yref: "container", y: 0, yanchor: "bottom", font: { size: 11 } },
-    annotations: fig.layout.annotations.map((a) => ({ ...a, text: wrapText(a.text, widthPx * 0.8, NOTE_PX) })),
-    title: { text: title, subtitle: { text: subtitle, font: { color: th.muted, size: SUBTITLE_PX } }, font: { size: TITLE_PX }, x: 0.01, xanchor: "left", yref: "container", y: 1, yanchor: "top", pad: { t: 10 } },
+    annotations: titles ? fig.layout.annotations.map((a) => ({ ...a, text: wrapText(a.text, widthPx * 0.8, NOTE_PX) })) : [],
+    title: { text: title, subtitle: { text: subtitle, font: { color: th.muted, size: SUBTITLE_PX } }, font: { size: TITLE_PX }, x: 0.01, xanchor: "left", yref: "container", y: 1, yanchor: "top", pad: { t: 18, l: 4 } },
     paper_bgcolor: th.bg, plot_bgcolor: th.bg, font: { color: th.fg, size: 12 },
     xaxis: axis(fig.layout.xaxis, th), yaxis: axis(fig.layout.yaxis, th), yaxis2: { ...fig.layout.yaxis2, type: "linear" }, autosize: true,
     hoverlabel: { bgcolor: th.bg, bordercolor: th.border, font: { color: th.fg } },

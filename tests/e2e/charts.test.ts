@@ -126,6 +126,26 @@ describe.skipIf(CHROMIUM === null)(`chart panel (${CHROMIUM === null ? SKIP_REAS
     await page.close();
   });
 
+  test("hovering a chart right after an edit shows the new design (Plotly is brought up to date on pointer entry)", async () => {
+    const { page, errors } = await open();
+    const card = page.locator('[data-figure="4"]');
+    await card.scrollIntoViewIfNeeded();
+    await page.waitForTimeout(300);
+    await page.mouse.move(2, 2);
+    await page.fill("input[name=m]", "3.1");
+    await page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => setTimeout(r, 0))));
+    expect((await markerOf(page, "4"))?.x, "patched, Plotly not called yet").toBe(2.5);
+    // The design marker is the last trace's point; hover its patched position at once.
+    const dot = await card.locator(".scatterlayer .trace").last().locator("path.point").first().boundingBox();
+    if (dot === null) throw new Error("no design marker");
+    await page.mouse.move(dot.x + dot.width / 2, dot.y + dot.height / 2);
+    // Well within the 150 ms after which idle time would have caught up anyway.
+    expect((await markerOf(page, "4"))?.x, "caught up on pointer entry").toBe(3.1);
+    await expect.poll(() => card.locator(".hoverlayer").textContent(), { timeout: 3000 }).toMatch(/m = 3\.10? mm/);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
   test("a sweep range typed in a chart is validated at the field and redraws the chart", async () => {
     const { page } = await open();
     await page.fill('[data-figure="3"] input[name="f3-to"]', "300");

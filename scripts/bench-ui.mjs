@@ -19,19 +19,22 @@ if (chromiumPath === null) { console.error("bench:ui needs Chromium at /usr/bin/
 /**
  * Installed before the page's scripts: the render loop reports to it (absent in normal use).
  * A chart counts as drawn when a message posted at its draw arrives: after the promise
- * work Plotly left (microtasks) and, for a draw in an animation frame, after that frame
- * was rendered (tasks queued during a frame run after its paint). `at` is the return of
- * the draw call, `frame` the end of the frame callback, both kept for reference.
+ * work Plotly left (microtasks) and after the frame that shows it was rendered (tasks
+ * queued during a frame run after its paint; a draw outside a frame posts from the next
+ * frame). `at` is the return of the draw call, `frame` the end of the frame callback,
+ * both kept for reference.
  */
 function installHook() {
   window.__gpdLog = { drawn: [], frames: [], kinds: {} };
   window.__gpdBench = {
-    drawn: (id, at) => {
+    drawn: (id, at, inFrame) => {
       const d = { id, at, done: null };
       window.__gpdLog.drawn.push(d);
       const ch = new MessageChannel();
       ch.port1.onmessage = () => { d.done = performance.now(); };
-      ch.port2.postMessage(0);
+      // Drawn outside a frame (in the input task or idle time): on screen after the next frame.
+      if (inFrame) ch.port2.postMessage(0);
+      else requestAnimationFrame(() => ch.port2.postMessage(0));
     },
     frameEnd: (at) => window.__gpdLog.frames.push(at),
     update: (id, kind) => { window.__gpdLog.kinds[kind] = (window.__gpdLog.kinds[kind] ?? 0) + 1; },
@@ -40,8 +43,8 @@ function installHook() {
 
 /**
  * One edit of a field inside the page; resolves with its latencies (ms from the input
- * event). `frame` is the start of the first animation frame after the input (the rAF
- * timestamp): the wait for it is set by the display's refresh (vsync), not by the page.
+ * event). `frame` is when the first animation frame after the input began on the main
+ * thread; the first visible chart is drawn in the input task itself or in that frame.
  */
 function editOnce([field, value]) {
   return new Promise((resolve) => {
@@ -56,22 +59,22 @@ function editOnce([field, value]) {
     const mo = new MutationObserver(() => { resultsAt ??= performance.now(); });
     mo.observe(results, { subtree: true, childList: true, characterData: true });
     const d0 = log.drawn.length;
+    // Requested before the input, so it runs first in the next frame: when that frame began.
+    let frame = NaN;
+    requestAnimationFrame(() => { frame = performance.now(); });
     const t0 = performance.now();
     input.value = String(value);
     input.dispatchEvent(new Event("input", { bubbles: true }));
-    // Requested after the page's own (during dispatch), so it runs last in that frame.
-    let frame = NaN;
-    let frameLast = NaN;
-    requestAnimationFrame((ts) => { frame = ts; frameLast = performance.now(); });
     const poll = () => {
       const drawn = log.drawn.slice(d0);
-      if (Number.isNaN(frameLast) || new Set(drawn.map((d) => d.id)).size < 11 || drawn.some((d) => d.done === null) || resultsAt === null) { setTimeout(poll, 5); return; }
+      if (Number.isNaN(frame) || new Set(drawn.map((d) => d.id)).size < 11 || drawn.some((d) => d.done === null) || resultsAt === null) { setTimeout(poll, 5); return; }
       mo.disconnect();
       const vis = drawn.filter((d) => visible.includes(d.id));
       const first = vis.reduce((a, d) => (a === null || d.done < a.done ? d : a), null);
       resolve({
         frameWait: frame - t0,
-        firstFrame: first !== null && first.at <= frameLast ? 1 : 0,
+        // Drawn in the input task (before the frame) or in the first frame's callbacks.
+        firstFrame: first !== null && (first.at < frame || first.at <= (log.frames.find((f) => f >= frame) ?? -Infinity)) ? 1 : 0,
         results: resultsAt - t0,
         firstVisible: vis.length === 0 ? NaN : Math.min(...vis.map((d) => d.done)) - t0,
         allVisible: vis.length === 0 ? NaN : Math.max(...vis.map((d) => d.done)) - t0,
@@ -123,8 +126,8 @@ try {
     ["metric", "median ms", "p95 ms", "target"],
     row("input → results table updated", runs.map((r) => r.results), "p95 ≤ 17"),
     row("input → first visible chart on screen", runs.map((r) => r.firstVisible), "p95 ≤ 17"),
-    row("  of which: wait for the next frame (vsync)", runs.map((r) => r.frameWait), ""),
-    row("  first frame start → first visible chart on screen", runs.map((r) => r.firstVisible - r.frameWait), ""),
+    row("  of which: input → next frame begins", runs.map((r) => r.frameWait), ""),
+    row("  of which: frame begins → first visible chart on screen", runs.map((r) => r.firstVisible - r.frameWait), ""),
     ["  first visible chart drawn in the first frame after the input", `${runs.filter((r) => r.firstFrame === 1).length} of ${runs.length}`, "", ""],
     row(`input → all visible charts (${runs[0]?.visibleCount ?? 0}) on screen`, runs.map((r) => r.allVisible), "p95 ≤ 50"),
     row("input → all eleven charts drawn", runs.map((r) => r.all), "p95 ≤ 120"),

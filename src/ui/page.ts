@@ -8,6 +8,7 @@ import { el } from "./dom.ts";
 import { createForm } from "./form.ts";
 import { createMethod } from "./method.ts";
 import { createNotice } from "./notice.ts";
+import { perFrame } from "./perFrame.ts";
 import { createPresetBar } from "./presets.ts";
 import { createResults, type ResultsView } from "./results.ts";
 import { createStaleMarker } from "./stale.ts";
@@ -37,7 +38,7 @@ function header(store: Store): HTMLElement {
   ]);
 }
 
-/** Re-renders results and checks from the store, at most once per animation frame. */
+/** Re-renders results and checks from the store: at once, and at most once per animation frame (perFrame). */
 function renderOnChange(store: Store, results: ResultsView, checks: ChecksView, inputError: HTMLElement): void {
   const render = (): void => {
     const r = evaluateDesign(store.get().params);
@@ -46,12 +47,12 @@ function renderOnChange(store: Store, results: ResultsView, checks: ChecksView, 
     results.render(r);
     checks.render(r.checks);
   };
-  let frame = 0;
+  const request = perFrame(render);
   let shown = store.get().params;
   store.subscribe(({ params }) => {
     if (params === shown) return; // e.g. a chart's sweep range changed: nothing here depends on it
     shown = params;
-    if (frame === 0) frame = requestAnimationFrame(() => { frame = 0; render(); });
+    request();
   });
   render();
 }

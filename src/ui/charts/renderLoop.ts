@@ -15,7 +15,8 @@ export interface LoopSlot {
  * normal use, where the loop costs one property read per frame.
  */
 export interface BenchHook {
-  drawn(id: FigureKey, at: number): void;
+  /** A chart was drawn at `at`; inFrame: in an animation frame (on screen after it), else before the next one. */
+  drawn(id: FigureKey, at: number, inFrame: boolean): void;
   frameEnd(at: number): void;
   /** How a chart was updated (update.ts UpdateKind, or "patch"). */
   update?(id: FigureKey, kind: string): void;
@@ -92,10 +93,14 @@ export function createRenderLoop(slots: readonly LoopSlot[], painter: Painter): 
   let idle = 0;
   let lastEdit = 0;
   let quiet = 0;
+  /** An edit's cheap updates were made in the input task, before this frame: see invalidate. */
+  let early = false;
+  let earlyThisFrame = false;
+  let inFrame = false;
   const tryDraw = (s: LoopSlot, slow: boolean): boolean => {
     if (painter.draw(s, slow) !== "done") return false;
     s.dirty = false;
-    window.__gpdBench?.drawn(s.id, performance.now());
+    window.__gpdBench?.drawn(s.id, performance.now(), inFrame);
     return true;
   };
   const reconcile = (s: LoopSlot): void => {
@@ -103,10 +108,17 @@ export function createRenderLoop(slots: readonly LoopSlot[], painter: Painter): 
     s.stale = false;
     window.__gpdBench?.reconciled?.(s.id, performance.now());
   };
+  /** Cheap updates (patches) of the visible dirty charts; true if it drew any. */
+  const cheapPass = (): boolean => {
+    let drew = false;
+    for (const s of slots) if (s.visible && s.dirty && tryDraw(s, false)) drew = true;
+    return drew;
+  };
   const onFrame = (): void => {
     frame = 0;
-    let cheap = false;
-    for (const s of slots) if (s.visible && s.dirty && tryDraw(s, false)) cheap = true;
+    inFrame = true;
+    const cheap = cheapPass() || early;
+    early = false;
     if (!cheap) {
       const t0 = performance.now();
       for (const s of slots) {
@@ -115,6 +127,7 @@ export function createRenderLoop(slots: readonly LoopSlot[], painter: Painter): 
         tryDraw(s, true);
       }
     }
+    inFrame = false;
     window.__gpdBench?.frameEnd(performance.now());
     schedule();
   };
@@ -147,7 +160,19 @@ export function createRenderLoop(slots: readonly LoopSlot[], painter: Painter): 
   }, { rootMargin: NEAR_VIEWPORT });
   for (const s of slots) io.observe(s.element);
   return {
-    invalidate() { lastEdit = performance.now(); for (const s of slots) s.dirty = true; schedule(); },
+    invalidate() {
+      lastEdit = performance.now();
+      for (const s of slots) s.dirty = true;
+      // The first edit within a frame patches the visible charts at once, while the
+      // browser waits for the next frame (up to 16.7 ms at 60 Hz), so that frame only
+      // paints; later edits before it are left to it (one update a frame).
+      if (!earlyThisFrame) {
+        earlyThisFrame = true;
+        requestAnimationFrame(() => { earlyThisFrame = false; });
+        if (cheapPass()) early = true;
+      }
+      schedule();
+    },
     reconcileNow(s) { if (s.stale && !s.dirty) reconcile(s); },
     dispose() { io.disconnect(); cancelAnimationFrame(frame); if (idle !== 0) cancelIdle(idle); clearTimeout(quiet); },
   };

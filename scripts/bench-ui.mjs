@@ -21,11 +21,11 @@ if (chromiumPath === null) { console.error("bench:ui needs Chromium at /usr/bin/
  * A chart counts as drawn when a message posted at its draw arrives: after the promise
  * work Plotly left (microtasks) and after the frame that shows it was rendered (tasks
  * queued during a frame run after its paint; a draw outside a frame posts from the next
- * frame). `at` is the return of the draw call, `frame` the end of the frame callback,
- * both kept for reference.
+ * frame). `at` is when the draw call returned; `frames` holds the end of each frame's
+ * chart callback. Reconciles (Plotly catching up after patches) are counted apart.
  */
 function installHook() {
-  window.__gpdLog = { drawn: [], frames: [], kinds: {} };
+  window.__gpdLog = { drawn: [], frames: [], kinds: {}, reconciled: [] };
   window.__gpdBench = {
     drawn: (id, at, inFrame) => {
       const d = { id, at, done: null };
@@ -38,6 +38,7 @@ function installHook() {
     },
     frameEnd: (at) => window.__gpdLog.frames.push(at),
     update: (id, kind) => { window.__gpdLog.kinds[kind] = (window.__gpdLog.kinds[kind] ?? 0) + 1; },
+    reconciled: (id, at) => { window.__gpdLog.reconciled.push({ id, at }); },
   };
 }
 
@@ -55,8 +56,16 @@ function editOnce([field, value]) {
       const r = c.getBoundingClientRect();
       return r.bottom > 0 && r.top < innerHeight;
     }).map((c) => c.dataset.figure);
+    // The results count as updated when the frame after their first DOM write was rendered.
     let resultsAt = null;
-    const mo = new MutationObserver(() => { resultsAt ??= performance.now(); });
+    let resultsWritten = false;
+    const mo = new MutationObserver(() => {
+      if (resultsWritten) return;
+      resultsWritten = true;
+      const ch = new MessageChannel();
+      ch.port1.onmessage = () => { resultsAt = performance.now(); };
+      requestAnimationFrame(() => ch.port2.postMessage(0));
+    });
     mo.observe(results, { subtree: true, childList: true, characterData: true });
     const d0 = log.drawn.length;
     // Requested before the input, so it runs first in the next frame: when that frame began.
@@ -116,21 +125,33 @@ try {
   await page.waitForTimeout(300);
   await page.evaluate(() => { window.__gpdLog.kinds = {}; });
   const runs = [];
+  let lastEdit = 0;
   for (let i = 0; i < EDITS; i++) {
+    lastEdit = await page.evaluate(() => performance.now());
     runs.push(await page.evaluate(editOnce, [FIELD, valueAt(i)]));
     await page.waitForTimeout(SETTLE_MS);
   }
+  // After the last edit: Plotly catches up (hover) once the edits pause, and the axes refit.
+  const after = await page.evaluate(async (t0) => {
+    await new Promise((r) => setTimeout(r, 2500));
+    const log = window.__gpdLog;
+    const rec = log.reconciled.filter((r) => r.at > t0);
+    const drawn = log.drawn.filter((d) => d.at > t0 + 300);
+    return { reconciled: rec.length === 0 ? NaN : Math.max(...rec.map((r) => r.at)) - t0, refit: drawn.length === 0 ? NaN : Math.max(...drawn.map((d) => d.done ?? d.at)) - t0 };
+  }, lastEdit);
   const { raw, gz, files } = bundleSizes();
   const row = (name, xs, target) => [name, f1(pct(xs, 0.5)), f1(pct(xs, 0.95)), target];
   const rows = [
     ["metric", "median ms", "p95 ms", "target"],
-    row("input → results table updated", runs.map((r) => r.results), "p95 ≤ 17"),
+    row("input → results table on screen", runs.map((r) => r.results), "p95 ≤ 17"),
     row("input → first visible chart on screen", runs.map((r) => r.firstVisible), "p95 ≤ 17"),
     row("  of which: input → next frame begins", runs.map((r) => r.frameWait), ""),
     row("  of which: frame begins → first visible chart on screen", runs.map((r) => r.firstVisible - r.frameWait), ""),
     ["  first visible chart drawn in the first frame after the input", `${runs.filter((r) => r.firstFrame === 1).length} of ${runs.length}`, "", ""],
     row(`input → all visible charts (${runs[0]?.visibleCount ?? 0}) on screen`, runs.map((r) => r.allVisible), "p95 ≤ 50"),
     row("input → all eleven charts drawn", runs.map((r) => r.all), "p95 ≤ 120"),
+    ["last edit → every chart's Plotly state caught up (hover)", f1(after.reconciled), "", ""],
+    ["last edit → axes refitted to the data (settled)", f1(after.refit), "", ""],
     ["navigation → form + results painted (FCP)", f1(load.fcp), "", "≤ 300"],
     ["navigation → first chart drawn", f1(load.firstChart), "", "≤ 800"],
     ["navigation → all eleven charts drawn", f1(load.allCharts), "", ""],
@@ -140,7 +161,8 @@ try {
   const widths = rows[0].map((_, c) => Math.max(...rows.map((r) => String(r[c]).length)));
   for (const r of rows) console.log(r.map((v, c) => String(v).padEnd(widths[c])).join("  "));
   const kinds = await page.evaluate(() => window.__gpdLog.kinds);
-  console.log(`(${EDITS} edits of ${FIELD} at 1280×800, chart panel scrolled into view; chart updates by kind: ${JSON.stringify(kinds)})`);
+  console.log(`(${EDITS} edits of ${FIELD} at 1280×800, ${SETTLE_MS} ms apart after each is drawn — a drag: Plotly catches up only after 150 ms without edits;`);
+  console.log(` chart panel scrolled into view; chart updates by kind, "reconcile" = Plotly catching up: ${JSON.stringify(kinds)})`);
 } finally {
   await browser.close();
   await server.close();

@@ -5,7 +5,7 @@ import { afterAll, beforeAll, describe, expect, test } from "vitest";
 import { computeDesign, DEFAULTS } from "../../src/index.ts";
 import { FIGURES } from "../../src/charts/registry.ts";
 import { ARTIFACTS, BASE_URL, CHROMIUM, SKIP_REASON, launch, watchErrors } from "./support.ts";
-import { markerOf, plotted, scrollThroughCharts, settledBox } from "./chartsSupport.ts";
+import { drawnSince, editInPage, markerOf, plotted, recordDraws, scrollThroughCharts, settledBox, type ChartDom } from "./chartsSupport.ts";
 
 const IDS = FIGURES.map((f) => f.id);
 const expectedTraces = Object.fromEntries(FIGURES.map((f) => [f.id, f.build(DEFAULTS, computeDesign(DEFAULTS)).data.length]));
@@ -18,6 +18,7 @@ describe.skipIf(CHROMIUM === null)(`chart panel (${CHROMIUM === null ? SKIP_REAS
   async function open(width = 1280, height = 800): Promise<{ page: Page; errors: string[] }> {
     const page = await browser.newPage({ viewport: { width, height }, acceptDownloads: true });
     const errors = watchErrors(page);
+    await recordDraws(page);
     await page.goto(BASE_URL);
     // On a phone Plotly loads only when the panel approaches the viewport.
     await page.locator("#charts").scrollIntoViewIfNeeded();
@@ -93,35 +94,50 @@ describe.skipIf(CHROMIUM === null)(`chart panel (${CHROMIUM === null ? SKIP_REAS
 
   test("an edit patches the drawn SVG at once, exactly as Plotly then redraws it, and Plotly's state catches up", async () => {
     const { page, errors } = await open();
-    const svg = (id: string) => page.evaluate((fig) => {
-      const root = document.querySelector(`[data-figure="${fig}"] .js-plotly-plot`);
-      const attrs = (sel: string, a: string) => [...(root?.querySelectorAll(sel) ?? [])].map((e) => e.getAttribute(a));
-      return { lines: attrs(".scatterlayer path.js-line", "d"), points: attrs(".scatterlayer path.point", "transform") };
-    }, id);
-    const nextFrame = () => page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => setTimeout(r, 0))));
+    const svgOf = (d: ChartDom) => ({ lines: d.lines, points: d.points, hidden: d.hidden });
     // Every edit a new value, so Plotly's state before it (whichever edit it caught up with) differs.
-    // Fig. 9 at x1 0.5 → 0.3: gaps close, so the patch adds markers (clones of the drawn ones).
-    const cases = [["3", "m", "2.45", "2.4"], ["4", "m", "2.35", "2.3"], ["6", "m", "2.25", "2.2"], ["9", "x1", "0.5", "0.3"]] as const;
+    // Measured element counts (line segments / markers) of the x1 cases: Fig. 9 0.2 → 0.1: 5 → 4
+    // segments, 35 → 37 markers; Fig. 7 −0.3 → −0.4: 5 → 8 markers; Fig. 12 0.5 → 0.4: 7 → 6.
+    const cases = [
+      ["3", "m", "2.45", "2.4"], ["4", "m", "2.35", "2.3"],
+      ["9", "x1", "0.2", "0.1"], ["7", "x1", "-0.3", "-0.4"], ["12", "x1", "0.5", "0.4"],
+    ] as const;
     for (const [id, field, warm, value] of cases) {
       await page.locator(`[data-figure="${id}"]`).scrollIntoViewIfNeeded();
       await page.waitForTimeout(300);
-      // The first edit of a burst may grow an axis (a full redraw); the next one is a patch.
-      await page.fill(`input[name=${field}]`, warm);
-      await page.waitForTimeout(50);
-      const before = await svg(id);
-      const plottedBefore = await plotted(page, id);
-      await page.fill(`input[name=${field}]`, value);
-      await nextFrame();
-      const patched = await svg(id);
+      // The first edit of a burst may need Plotly (an axis grows, a gap appears); the next one is a patch.
+      const t0 = await page.evaluate(() => performance.now());
+      await editInPage(page, id, field, warm);
+      await drawnSince(page, id, t0);
+      const { before, after } = await editInPage(page, id, field, value);
       // On screen the curves moved, while Plotly still holds the old data (hover catches up later).
-      expect(patched, `Fig. ${id} redrawn`).not.toEqual(before);
-      expect(await plotted(page, id), `Fig. ${id}: Plotly not called yet`).toEqual(plottedBefore);
+      expect(svgOf(after), `Fig. ${id} redrawn`).not.toEqual(svgOf(before));
+      expect(after.data, `Fig. ${id}: Plotly not called yet`).toEqual(before.data);
       // Reconciled after 150 ms without edits (the axes refit only after 700 ms).
       await page.waitForTimeout(400);
-      expect(await plotted(page, id), `Fig. ${id}: Plotly caught up`).not.toEqual(plottedBefore);
-      // Plotly's own drawing of the new data: the same path strings and marker positions.
-      expect(await svg(id), `Fig. ${id}: patch = Plotly`).toEqual(patched);
+      const now = await editInPage(page, id, null, "");
+      expect(now.before.data, `Fig. ${id}: Plotly caught up`).not.toEqual(before.data);
+      // Plotly's own drawing of the new data: the same path strings, marker positions and visibility.
+      expect(svgOf(now.before), `Fig. ${id}: patch = Plotly`).toEqual(svgOf(after));
+      await page.waitForTimeout(600);
     }
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  test("after a zoom reset (autorange) an edit is drawn by Plotly, not patched (the range follows the data)", async () => {
+    const { page, errors } = await open();
+    await page.locator('[data-figure="3"]').scrollIntoViewIfNeeded();
+    const b = await settledBox(page, "[data-figure='3'] .nsewdrag");
+    await page.mouse.dblclick(b.x + b.width / 2, b.y + b.height / 2);
+    await page.waitForTimeout(300);
+    await page.mouse.move(2, 2);
+    // The first edit may grow the axis (a full redraw anyway); the second would be a patch.
+    await page.fill("input[name=m]", "2.4");
+    await page.waitForTimeout(50);
+    await page.fill("input[name=m]", "2.38");
+    await page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => setTimeout(r, 0))));
+    expect((await markerOf(page, "3"))?.y ?? Number.NaN, "Plotly drew the edit itself").toBeCloseTo(computeDesign({ ...DEFAULTS, m: 2.38 }).pump.flow ?? Number.NaN, 6);
     expect(errors).toEqual([]);
     await page.close();
   });
@@ -132,15 +148,14 @@ describe.skipIf(CHROMIUM === null)(`chart panel (${CHROMIUM === null ? SKIP_REAS
     await card.scrollIntoViewIfNeeded();
     await page.waitForTimeout(300);
     await page.mouse.move(2, 2);
-    await page.fill("input[name=m]", "3.1");
-    await page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => setTimeout(r, 0))));
-    expect((await markerOf(page, "4"))?.x, "patched, Plotly not called yet").toBe(2.5);
-    // The design marker is the last trace's point; hover its patched position at once.
+    const marker = (d: ChartDom | null) => d?.data.find((t) => t.name === "Current design")?.x[0];
+    const { after, entered } = await editInPage(page, "4", "m", "3.1", true);
+    // Patched, Plotly not called yet; pointer entry brings it up to date in the same task.
+    expect([marker(after), marker(entered)], "caught up on pointer entry").toEqual([2.5, 3.1]);
+    // And a real hover at the marker's new position reads the new design.
     const dot = await card.locator(".scatterlayer .trace").last().locator("path.point").first().boundingBox();
     if (dot === null) throw new Error("no design marker");
     await page.mouse.move(dot.x + dot.width / 2, dot.y + dot.height / 2);
-    // Well within the 150 ms after which idle time would have caught up anyway.
-    expect((await markerOf(page, "4"))?.x, "caught up on pointer entry").toBe(3.1);
     await expect.poll(() => card.locator(".hoverlayer").textContent(), { timeout: 3000 }).toMatch(/m = 3\.10? mm/);
     expect(errors).toEqual([]);
     await page.close();

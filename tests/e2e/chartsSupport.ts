@@ -46,3 +46,51 @@ export async function settledBox(page: Page, selector: string): Promise<{ x: num
   }
   throw new Error(`${selector} did not settle`);
 }
+
+export interface ChartDom {
+  readonly lines: readonly (string | null)[];
+  readonly points: readonly (string | null)[];
+  readonly hidden: readonly (string | null)[];
+  /** Plotly's data (gd.data), as PlottedTrace. */
+  readonly data: readonly PlottedTrace[];
+}
+
+/**
+ * In one task sequence inside the page (no round trips, so well within the 150 ms after
+ * which idle time reconciles): the chart's SVG and Plotly data, then an input event on
+ * `field`, then the same after the next frame, and (with `enter`) after a pointerenter.
+ */
+export function editInPage(page: Page, figure: string, field: string | null, value: string, enter = false): Promise<{ before: ChartDom; after: ChartDom; entered: ChartDom | null }> {
+  return page.evaluate(async ([fig, name, v, pointer]) => {
+    const root = document.querySelector(`[data-figure="${fig}"] .js-plotly-plot`) as (HTMLElement & { data?: PlottedTrace[] }) | null;
+    const attrs = (sel: string, a: string) => [...(root?.querySelectorAll(sel) ?? [])].map((e) => e.getAttribute(a));
+    const dom = (): ChartDom => ({
+      lines: attrs(".scatterlayer path.js-line", "d"),
+      points: attrs(".scatterlayer path.point", "transform"),
+      hidden: attrs(".scatterlayer path.point", "display"),
+      data: (root?.data ?? []).map((t) => ({ name: t.name, x: [...t.x], y: [...t.y] })),
+    });
+    const before = dom();
+    const input = name === null ? null : document.querySelector(`input[name=${name}]`) as HTMLInputElement;
+    if (input !== null) { input.value = v; input.dispatchEvent(new Event("input", { bubbles: true })); }
+    await new Promise<void>((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+    const after = dom();
+    if (!pointer) return { before, after, entered: null };
+    root?.dispatchEvent(new PointerEvent("pointerenter"));
+    return { before, after, entered: dom() };
+  }, [figure, field, value, enter] as const);
+}
+
+/** Records the render loop's draws (its timing hook, as scripts/bench-ui.mjs uses it); call before goto. */
+export async function recordDraws(page: Page): Promise<void> {
+  await page.addInitScript(() => {
+    const w = window as unknown as { __draws: [string, number][]; __gpdBench: unknown };
+    w.__draws = [];
+    w.__gpdBench = { drawn: (id: string, at: number) => { w.__draws.push([id, at]); }, frameEnd: () => undefined };
+  });
+}
+
+/** Waits until the chart `figure` was drawn after `since` (performance.now() in the page). */
+export async function drawnSince(page: Page, figure: string, since: number): Promise<void> {
+  await page.waitForFunction(([f, t]) => (window as unknown as { __draws: [string, number][] }).__draws.some(([id, at]) => id === f && at > t), [figure, since] as const);
+}

@@ -7,7 +7,7 @@ import type { ChartCard } from "./card.ts";
 import { patchTraces } from "./patch.ts";
 import { plotConfig, toPlotly, type PlotlyApi } from "./plotly.ts";
 import type { DrawResult, LoopSlot, Painter } from "./renderLoop.ts";
-import { stableAxes, type Shown } from "./stableAxes.ts";
+import { stableAxes, type AxesState } from "./stableAxes.ts";
 import { captionOf, themeFigure, type Theme } from "./theme.ts";
 import { applyUpdate, planUpdate } from "./update.ts";
 
@@ -25,7 +25,7 @@ export function designCache(): (p: Params) => DesignCore {
 interface ChartState {
   plotted: Figure;
   shown: Figure;
-  axes: Shown;
+  axes: AxesState;
 }
 
 export interface PainterEnv {
@@ -45,6 +45,21 @@ export interface ChartPainter extends Painter {
   build(card: ChartCard): Figure;
   /** Marks the user's zoom (uirevision keeps it; the panel's own ranges stand back). */
   setZoomed(id: FigureKey, zoomed: boolean): void;
+  /** Plotly redrew the chart from the figure it holds; true if that was behind the screen (now the screen is behind). */
+  plottedOnScreen(id: FigureKey): boolean;
+}
+
+/** The PNG of a chart as shown (the user's zoom included), with its title and notes drawn by Plotly. */
+function downloadPng(plotly: PlotlyApi, card: ChartCard, built: Figure, theme: Theme, width: number): void {
+  const fig = themeFigure(built, theme, width, true);
+  const seen = (card.plot as HTMLElement & { layout?: Record<string, { range?: unknown } | undefined> }).layout;
+  const range = (key: "xaxis" | "yaxis") => {
+    const r = seen?.[key]?.range;
+    return Array.isArray(r) && r.length === 2 ? { ...fig.layout[key], range: [Number(r[0]), Number(r[1])] as const } : fig.layout[key];
+  };
+  const shown = toPlotly({ data: fig.data, layout: { ...fig.layout, xaxis: range("xaxis"), yaxis: range("yaxis") } });
+  const height = Number((fig.layout as { height?: number }).height ?? 450);
+  void plotly.downloadImage(shown, { format: "png", filename: `gear-pump-fig${card.id.padStart(2, "0")}`, width, height, scale: 2 });
 }
 
 /**
@@ -60,28 +75,32 @@ export function createPainter(env: PainterEnv): ChartPainter {
     const { params, ranges } = env.store.get();
     return card.spec.build(params, design(params), ranges);
   };
-  /** The PNG of a chart as shown (the user's zoom included), with its title and notes drawn. */
-  const png = (plotly: PlotlyApi, card: ChartCard): void => {
-    const width = env.width(card);
-    const fig = themeFigure(build(card), env.theme(), width, true);
-    const seen = (card.plot as HTMLElement & { layout?: Record<string, { range?: unknown } | undefined> }).layout;
-    const range = (key: "xaxis" | "yaxis") => {
-      const r = seen?.[key]?.range;
-      return Array.isArray(r) && r.length === 2 ? { ...fig.layout[key], range: [Number(r[0]), Number(r[1])] as const } : fig.layout[key];
-    };
-    const shown = toPlotly({ data: fig.data, layout: { ...fig.layout, xaxis: range("xaxis"), yaxis: range("yaxis") } });
-    const height = Number((fig.layout as { height?: number }).height ?? 450);
-    void plotly.downloadImage(shown, { format: "png", filename: `gear-pump-fig${card.id.padStart(2, "0")}`, width, height, scale: 2 });
-  };
-  const react = (plotly: PlotlyApi, card: ChartCard, from: ChartState | undefined, to: Figure): Figure => {
+  const react = (plotly: PlotlyApi, card: ChartCard, from: ChartState | undefined, to: Figure, why: string): Figure => {
     const u = planUpdate(from?.plotted ?? null, to);
-    window.__gpdBench?.update?.(card.id, u.kind);
+    window.__gpdBench?.update?.(card.id, why === "draw" ? u.kind : why);
     // The config is read at the first draw only (applyUpdate), so one closure a chart.
-    return applyUpdate(plotly, card.plot, from?.plotted ?? null, u, from === undefined ? plotConfig(plotly, () => png(plotly, card)) : {});
+    const config = from === undefined ? plotConfig(plotly, () => downloadPng(plotly, card, build(card), env.theme(), env.width(card))) : {};
+    return applyUpdate(plotly, card.plot, from?.plotted ?? null, u, config);
+  };
+  /** The cheap ways (nothing to do, a patch); false where a Plotly redraw is needed. */
+  const cheap = (slot: LoopSlot, card: ChartCard, before: ChartState, figure: Figure, axes: AxesState): boolean => {
+    const u = planUpdate(before.shown, figure);
+    if (u.kind === "none") { before.axes = axes; return true; }
+    if (u.kind !== "data" || !patchTraces(card.plot, before.shown, u.figure)) return false;
+    Object.assign(before, { shown: u.figure, axes });
+    slot.stale = true;
+    window.__gpdBench?.update?.(card.id, "patch");
+    return true;
   };
   return {
     build,
     setZoomed(id, zoomed) { const s = state.get(id); if (s !== undefined) s.axes.zoomed = zoomed; },
+    plottedOnScreen(id) {
+      const s = state.get(id);
+      if (s === undefined || s.shown === s.plotted) return false;
+      s.shown = s.plotted;
+      return true;
+    },
     draw(slot: LoopSlot, slow: boolean): DrawResult {
       const plotly = env.plotly();
       const card = cardOf(slot.id);
@@ -90,23 +109,15 @@ export function createPainter(env: PainterEnv): ChartPainter {
       const built = build(card);
       const themed = themeFigure(built, env.theme(), env.width(card));
       const { figure, axes } = stableAxes(themed, before?.axes ?? null, env.settled());
-      if (before !== undefined) {
-        const u = planUpdate(before.shown, figure);
-        if (u.kind === "none") { before.axes = axes; card.setCaption(captionOf(built)); return "done"; }
-        if (u.kind === "data" && patchTraces(card.plot, before.shown, u.figure)) {
-          card.setCaption(captionOf(built));
-          Object.assign(before, { shown: u.figure, axes });
-          slot.stale = true;
-          window.__gpdBench?.update?.(card.id, "patch");
-          return "done";
-        }
+      const done = before !== undefined && cheap(slot, card, before, figure, axes);
+      if (!done && !slow) return "slow";
+      if (!done) {
+        const plotted = react(plotly, card, before, figure, "draw");
+        state.set(card.id, { plotted, shown: plotted, axes });
+        slot.stale = false;
+        if (before === undefined) env.onFirstDraw(card);
       }
-      if (!slow) return "slow";
-      const plotted = react(plotly, card, before, figure);
       card.setCaption(captionOf(built));
-      state.set(card.id, { plotted, shown: plotted, axes });
-      slot.stale = false;
-      if (before === undefined) env.onFirstDraw(card);
       return "done";
     },
     reconcile(slot: LoopSlot): void {
@@ -114,7 +125,7 @@ export function createPainter(env: PainterEnv): ChartPainter {
       const card = cardOf(slot.id);
       const s = state.get(slot.id);
       if (plotly === null || card === undefined || s === undefined || s.plotted === s.shown) return;
-      const plotted = react(plotly, card, s, s.shown);
+      const plotted = react(plotly, card, s, s.shown, "reconcile");
       Object.assign(s, { plotted, shown: plotted });
     },
   };

@@ -11,18 +11,22 @@ import { loadPlotly, type PlotlyApi } from "./plotly.ts";
 import { createRenderLoop, type LoopSlot } from "./renderLoop.ts";
 import { readTheme } from "./theme.ts";
 
+type PlotEvents = HTMLElement & { on?: (e: string, cb: (ev: Record<string, unknown>) => void) => void };
+
 /**
- * Calls f(true) when the user zooms or pans the chart gd (a Plotly relayout of an axis
- * range) and f(false) when they reset it (autorange, e.g. a double click), so that the
- * panel's own stable ranges take over again.
+ * Listens to the chart gd: zoomed(true) when the user zooms or pans (a Plotly relayout
+ * of an axis range), zoomed(false) when they reset it (autorange, e.g. a double click),
+ * so that the panel's own stable ranges take over again; redrawn() after any Plotly
+ * redraw (e.g. on a window resize or a legend click, drawn from the data Plotly holds).
  */
-function onZoom(gd: HTMLElement, f: (zoomed: boolean) => void): void {
-  const on = (gd as HTMLElement & { on?: (e: string, cb: (ev: Record<string, unknown>) => void) => void }).on;
+function listen(gd: HTMLElement, zoomed: (on: boolean) => void, redrawn: () => void): void {
+  const on = (gd as PlotEvents).on;
   on?.call(gd, "plotly_relayout", (ev) => {
     const keys = Object.keys(ev);
-    if (keys.some((k) => /^[xy]axis\.autorange/.test(k) && ev[k] === true)) f(false);
-    else if (keys.some((k) => /^[xy]axis\.range/.test(k))) f(true);
+    if (keys.some((k) => /^[xy]axis\.autorange/.test(k) && ev[k] === true)) zoomed(false);
+    else if (keys.some((k) => /^[xy]axis\.range/.test(k))) zoomed(true);
   });
+  on?.call(gd, "plotly_afterplot", redrawn);
 }
 
 /** No edit for this long ends a burst of edits: the axes then refit to the data, ms. */
@@ -82,9 +86,16 @@ export function mountChartPanel(container: HTMLElement, store: Store): void {
   const painter = createPainter({
     store, cards, plotly: () => plotly, theme: () => theme, settled: settle.settled,
     width: (card) => widths.get(card.plot) ?? card.plot.clientWidth,
-    onFirstDraw: (card) => onZoom(card.plot, (zoomed) => painter.setZoomed(card.id, zoomed)),
+    onFirstDraw: (card) => listen(card.plot, (zoomed) => painter.setZoomed(card.id, zoomed), () => {
+      // A redraw by Plotly itself shows the data it holds: over a patch, that is old data.
+      // (Checked after the call that drew, so our own redraws, which leave nothing stale, pass.)
+      setTimeout(() => {
+        const slot = slots.find((s) => s.id === card.id);
+        if (slot !== undefined && painter.plottedOnScreen(card.id)) loop.redraw(slot);
+      }, 0);
+    }),
   });
-  const slots: LoopSlot[] = cards.map((c) => ({ id: c.id, element: c.element, visible: false, dirty: true, stale: false }));
+  const slots: LoopSlot[] = cards.map((c) => ({ id: c.id, element: c.element, visible: false, dirty: true, stale: false, slow: false, blocked: false }));
   // Plot widths from a ResizeObserver: reading clientWidth between two charts' DOM writes forces a layout.
   const widths = new Map<Element, number>();
   const ro = new ResizeObserver((entries) => { for (const e of entries) widths.set(e.target, e.contentRect.width); });

@@ -17,6 +17,9 @@ import type { Figure, Num, Trace } from "../../charts/types.ts";
 interface AxisLike {
   c2p(v: number): number;
   range: readonly [number, number];
+  /** On after a double click (a reset): the range then follows the data, which a patch cannot. */
+  autorange?: boolean | string;
+  _id: string;
 }
 
 interface TraceGroup extends SVGGElement {
@@ -24,14 +27,26 @@ interface TraceGroup extends SVGGElement {
 }
 
 interface PlotRoot extends HTMLElement {
-  _fullLayout?: Record<string, unknown>;
+  _fullData?: readonly ({ visible?: boolean | string } | undefined)[];
+  _fullLayout?: Record<string, unknown> & { _plots?: Record<string, { layerClipId?: string | null } | undefined> };
 }
 
 type Write = () => void;
 
+/** A fixed-range axis of the chart, or null (missing, or autoranged: see AxisLike). */
 function axisOf(gd: PlotRoot, key: string): AxisLike | null {
   const a = gd._fullLayout?.[key] as Partial<AxisLike> | undefined;
-  return a !== undefined && typeof a.c2p === "function" && Array.isArray(a.range) ? (a as AxisLike) : null;
+  const ok = a !== undefined && typeof a.c2p === "function" && Array.isArray(a.range) && typeof a._id === "string" && a.autorange !== true;
+  return ok ? (a as AxisLike) : null;
+}
+
+/**
+ * Whether Plotly hides this subplot's markers outside the axis ranges (it does where the
+ * subplot has a layer clip, i.e. some trace has cliponaxis: false); elsewhere it leaves
+ * their display alone, and so does the patch.
+ */
+function hidesOutside(gd: PlotRoot, xa: AxisLike, ya: AxisLike): boolean {
+  return Boolean(gd._fullLayout?._plots?.[`${xa._id}${ya._id}`]?.layerClipId);
 }
 
 /** Trace index → its `g.trace` element, from the calcdata Plotly binds to each group. */
@@ -82,7 +97,7 @@ function resized<E extends Element>(have: NodeListOf<E>, n: number, writes: Writ
 }
 
 /** The writes that redraw trace t in group g, or null where the DOM does not match t's shape. */
-function traceWrites(t: Trace, g: TraceGroup, xa: AxisLike, ya: AxisLike): Write[] | null {
+function traceWrites(t: Trace, g: TraceGroup, xa: AxisLike, ya: AxisLike, hide: boolean): Write[] | null {
   if (t.line?.shape !== undefined && t.line.shape !== "linear") return null;
   const writes: Write[] = [];
   if (t.mode !== "markers") {
@@ -98,8 +113,12 @@ function traceWrites(t: Trace, g: TraceGroup, xa: AxisLike, ya: AxisLike): Write
     data.forEach(([x, y], k) => {
       const p = points[k];
       const transform = `translate(${xa.c2p(x)},${ya.c2p(y)})`;
-      const shown = within(x, xa.range) && within(y, ya.range);
-      writes.push(() => { p?.setAttribute("transform", transform); if (shown) p?.removeAttribute("display"); else p?.setAttribute("display", "none"); });
+      const shown = !hide || (within(x, xa.range) && within(y, ya.range));
+      writes.push(() => {
+        p?.setAttribute("transform", transform);
+        if (!hide) return;
+        if (shown) p?.removeAttribute("display"); else p?.setAttribute("display", "none");
+      });
     });
   }
   return writes;
@@ -108,7 +127,8 @@ function traceWrites(t: Trace, g: TraceGroup, xa: AxisLike, ya: AxisLike): Write
 /**
  * Redraws the traces of `next` that differ from `shown` (the figure on screen, with the
  * same layout) by writing their SVG; true when it did. Writes nothing and returns
- * false where it cannot (Plotly not drawn yet, a trace whose shape changed).
+ * false where it cannot (Plotly not drawn yet, an autoranged axis, a trace whose shape
+ * changed).
  */
 export function patchTraces(gd: HTMLElement, shown: Figure, next: Figure): boolean {
   const root = gd as PlotRoot;
@@ -119,10 +139,12 @@ export function patchTraces(gd: HTMLElement, shown: Figure, next: Figure): boole
   for (const [i, t] of next.data.entries()) {
     const old = shown.data[i];
     if (old === t || (old?.x === t.x && old.y === t.y)) continue;
+    // A trace the user hid in the legend is not drawn: Plotly draws its new data when shown.
+    if (root._fullData?.[i]?.visible !== true) continue;
     const g = groups.get(i);
     const ya = axisOf(root, t.yaxis === "y2" ? "yaxis2" : "yaxis");
     if (g === undefined || ya === null) return false;
-    const w = traceWrites(t, g, xa, ya);
+    const w = traceWrites(t, g, xa, ya, hidesOutside(root, xa, ya));
     if (w === null) return false;
     writes.push(...w);
   }

@@ -1,4 +1,5 @@
 import type { FigureKey } from "../../charts/types.ts";
+import { oncePerFrame } from "../perFrame.ts";
 
 export interface LoopSlot {
   readonly id: FigureKey;
@@ -6,8 +7,12 @@ export interface LoopSlot {
   visible: boolean;
   /** The chart does not show the current design yet. */
   dirty: boolean;
-  /** The chart shows it, but Plotly's own state (hover, PNG) is behind: see patch.ts. */
+  /** The chart shows it, but Plotly's own state (hover) is behind: see patch.ts. */
   stale: boolean;
+  /** This edit needs a full Plotly redraw (a cheap pass declined it): cheap passes skip it. */
+  slow: boolean;
+  /** The painter cannot draw yet (Plotly not loaded): nothing is scheduled for it until invalidate. */
+  blocked: boolean;
 }
 
 /**
@@ -73,6 +78,8 @@ function cancelIdle(id: number): void {
 
 export interface RenderLoop {
   invalidate(): void;
+  /** The slot's chart no longer shows the current design (something else redrew it). */
+  redraw(slot: LoopSlot): void;
   /** Reconciles the slot at once if it is stale (before the user hovers or exports it). */
   reconcileNow(slot: LoopSlot): void;
   dispose(): void;
@@ -81,99 +88,129 @@ export interface RenderLoop {
 /** Visible slots first, each group in page order. */
 const byVisibility = (slots: readonly LoopSlot[]) => [...slots.filter((s) => s.visible), ...slots.filter((s) => !s.visible)];
 
+const wanted = (s: LoopSlot): boolean => s.dirty && !s.blocked;
+
 /**
- * Coalesces changes into ≤ 1 render per animation frame. A frame first makes every
- * cheap update (patches, visible charts first), and paints them; charts that need a
- * full Plotly redraw follow, visible ones in the next frames (as many as fit the
- * budget), off-screen ones when they scroll in or in idle time. Stale charts are
- * reconciled in idle time once the edits pause.
+ * Coalesces changes into ≤ 1 render per animation frame. The first edit within a frame
+ * makes the cheap updates (patches) of the visible charts in the input task, while the
+ * browser waits for the frame, which then only paints; later edits are left to the frame.
+ * Visible charts that need a full Plotly redraw come in the frame after the patches (as
+ * many as fit the budget; never skipped twice in a row), off-screen ones when they scroll
+ * in or in idle time. Stale charts are reconciled in idle time once the edits pause.
  */
-export function createRenderLoop(slots: readonly LoopSlot[], painter: Painter): RenderLoop {
-  let frame = 0;
-  let idle = 0;
-  let lastEdit = 0;
-  let quiet = 0;
-  /** An edit's cheap updates were made in the input task, before this frame: see invalidate. */
-  let early = false;
-  let earlyThisFrame = false;
-  let inFrame = false;
-  const tryDraw = (s: LoopSlot, slow: boolean): boolean => {
-    if (painter.draw(s, slow) !== "done") return false;
+class Loop implements RenderLoop {
+  private frame = 0;
+  private idle = 0;
+  private quiet = 0;
+  private lastEdit = 0;
+  /** Patches were made in the input task since the last frame. */
+  private early = false;
+  /** The last frame left its slow draws for this one. */
+  private slowSkipped = false;
+  private inFrame = false;
+  private readonly firstInFrame = oncePerFrame();
+  private readonly io: IntersectionObserver;
+
+  constructor(private readonly slots: readonly LoopSlot[], private readonly painter: Painter) {
+    const byElement = new Map(slots.map((s) => [s.element, s]));
+    this.io = new IntersectionObserver((entries) => {
+      for (const e of entries) { const s = byElement.get(e.target as HTMLElement); if (s !== undefined) s.visible = e.isIntersecting; }
+      this.schedule();
+    }, { rootMargin: NEAR_VIEWPORT });
+    for (const s of slots) this.io.observe(s.element);
+  }
+
+  invalidate(): void {
+    this.lastEdit = performance.now();
+    for (const s of this.slots) Object.assign(s, { dirty: true, slow: false, blocked: false });
+    if (this.firstInFrame() && this.cheapPass()) this.early = true;
+    this.schedule();
+  }
+
+  reconcileNow(s: LoopSlot): void { if (s.stale && !s.dirty) this.reconcile(s); }
+
+  redraw(s: LoopSlot): void {
+    Object.assign(s, { dirty: true, stale: false, slow: false, blocked: false });
+    this.schedule();
+  }
+
+  dispose(): void {
+    this.io.disconnect();
+    cancelAnimationFrame(this.frame);
+    if (this.idle !== 0) cancelIdle(this.idle);
+    clearTimeout(this.quiet);
+  }
+
+  private tryDraw(s: LoopSlot, slow: boolean): boolean {
+    const r = this.painter.draw(s, slow);
+    if (r === "slow") s.slow = true;
+    if (r === "skip") s.blocked = true;
+    if (r !== "done") return false;
     s.dirty = false;
-    window.__gpdBench?.drawn(s.id, performance.now(), inFrame);
+    window.__gpdBench?.drawn(s.id, performance.now(), this.inFrame);
     return true;
-  };
-  const reconcile = (s: LoopSlot): void => {
-    painter.reconcile(s);
+  }
+
+  private reconcile(s: LoopSlot): void {
+    this.painter.reconcile(s);
     s.stale = false;
     window.__gpdBench?.reconciled?.(s.id, performance.now());
-  };
+  }
+
   /** Cheap updates (patches) of the visible dirty charts; true if it drew any. */
-  const cheapPass = (): boolean => {
+  private cheapPass(): boolean {
     let drew = false;
-    for (const s of slots) if (s.visible && s.dirty && tryDraw(s, false)) drew = true;
+    for (const s of this.slots) if (s.visible && wanted(s) && !s.slow && this.tryDraw(s, false)) drew = true;
     return drew;
-  };
-  const onFrame = (): void => {
-    frame = 0;
-    inFrame = true;
-    const cheap = cheapPass() || early;
-    early = false;
-    if (!cheap) {
-      const t0 = performance.now();
-      for (const s of slots) {
-        if (!s.visible || !s.dirty) continue;
-        if (performance.now() - t0 > FRAME_BUDGET_MS) break;
-        tryDraw(s, true);
-      }
+  }
+
+  /** Full redraws of visible charts, the first always, more while within the budget. */
+  private slowPass(): void {
+    const t0 = performance.now();
+    for (const s of this.slots) {
+      if (!s.visible || !wanted(s)) continue;
+      if (performance.now() - t0 > FRAME_BUDGET_MS) break;
+      this.tryDraw(s, true);
     }
-    inFrame = false;
+  }
+
+  private readonly onFrame = (): void => {
+    this.frame = 0;
+    this.inFrame = true;
+    const patched = this.cheapPass() || this.early;
+    this.early = false;
+    // Patches paint first; a full redraw waits one frame, but never two (a key held down).
+    if (!patched || this.slowSkipped) { this.slowPass(); this.slowSkipped = false; } else this.slowSkipped = this.slots.some((s) => s.visible && wanted(s));
+    this.inFrame = false;
     window.__gpdBench?.frameEnd(performance.now());
-    schedule();
+    this.schedule();
   };
-  const onIdle = (deadline: IdleDeadline): void => {
-    idle = 0;
-    const calm = performance.now() - lastEdit >= RECONCILE_QUIET_MS;
-    for (const s of byVisibility(slots)) {
-      if (frame !== 0 || deadline.timeRemaining() < IDLE_MIN_MS) break;
-      if (s.dirty && !s.visible) tryDraw(s, true);
-      else if (s.stale && !s.dirty && calm) reconcile(s);
+
+  private readonly onIdle = (deadline: IdleDeadline): void => {
+    this.idle = 0;
+    const calm = performance.now() - this.lastEdit >= RECONCILE_QUIET_MS;
+    for (const s of byVisibility(this.slots)) {
+      if (this.frame !== 0 || deadline.timeRemaining() < IDLE_MIN_MS) break;
+      if (wanted(s) && !s.visible) this.tryDraw(s, true);
+      else if (s.stale && !s.dirty && calm) this.reconcile(s);
     }
-    schedule();
+    this.schedule();
   };
-  function schedule(): void {
-    if (slots.some((s) => s.dirty && s.visible)) {
-      if (frame === 0) frame = requestAnimationFrame(onFrame);
+
+  private schedule(): void {
+    if (this.slots.some((s) => wanted(s) && s.visible)) {
+      if (this.frame === 0) this.frame = requestAnimationFrame(this.onFrame);
       return;
     }
-    if (idle !== 0) return;
-    if (slots.some((s) => s.dirty)) { idle = whenIdle(onIdle); return; }
-    if (!slots.some((s) => s.stale)) return;
-    const wait = RECONCILE_QUIET_MS - (performance.now() - lastEdit);
-    if (wait <= 0) idle = whenIdle(onIdle);
-    else if (quiet === 0) quiet = window.setTimeout(() => { quiet = 0; schedule(); }, wait);
+    if (this.idle !== 0) return;
+    if (this.slots.some(wanted)) { this.idle = whenIdle(this.onIdle); return; }
+    if (!this.slots.some((s) => s.stale)) return;
+    const wait = RECONCILE_QUIET_MS - (performance.now() - this.lastEdit);
+    if (wait <= 0) this.idle = whenIdle(this.onIdle);
+    else if (this.quiet === 0) this.quiet = window.setTimeout(() => { this.quiet = 0; this.schedule(); }, wait);
   }
-  const byElement = new Map(slots.map((s) => [s.element, s]));
-  const io = new IntersectionObserver((entries) => {
-    for (const e of entries) { const s = byElement.get(e.target as HTMLElement); if (s !== undefined) s.visible = e.isIntersecting; }
-    schedule();
-  }, { rootMargin: NEAR_VIEWPORT });
-  for (const s of slots) io.observe(s.element);
-  return {
-    invalidate() {
-      lastEdit = performance.now();
-      for (const s of slots) s.dirty = true;
-      // The first edit within a frame patches the visible charts at once, while the
-      // browser waits for the next frame (up to 16.7 ms at 60 Hz), so that frame only
-      // paints; later edits before it are left to it (one update a frame).
-      if (!earlyThisFrame) {
-        earlyThisFrame = true;
-        requestAnimationFrame(() => { earlyThisFrame = false; });
-        if (cheapPass()) early = true;
-      }
-      schedule();
-    },
-    reconcileNow(s) { if (s.stale && !s.dirty) reconcile(s); },
-    dispose() { io.disconnect(); cancelAnimationFrame(frame); if (idle !== 0) cancelIdle(idle); clearTimeout(quiet); },
-  };
+}
+
+export function createRenderLoop(slots: readonly LoopSlot[], painter: Painter): RenderLoop {
+  return new Loop(slots, painter);
 }

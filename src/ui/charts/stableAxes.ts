@@ -3,7 +3,7 @@ import type { Axis, Figure } from "../../charts/types.ts";
 type Range = readonly [number, number];
 
 /** The y range a chart shows, kept across edits while the data fits it. */
-export interface Shown {
+export interface AxesState {
   readonly uirevision: string;
   readonly y: Range | null;
   /** Set when the user zooms or pans: the ranges then stay as given, so Plotly keeps the zoom (uirevision). */
@@ -37,13 +37,13 @@ export function stabilize(prev: Range | null, next: Range, settled: boolean): Ra
 }
 
 /** The figure with its y range stabilized against what the chart showed before (prev). */
-export function stableAxes(fig: Figure, prev: Shown | null, settled: boolean): { figure: Figure; axes: Shown } {
+export function stableAxes(fig: Figure, prev: AxesState | null, settled: boolean): { figure: Figure; axes: AxesState } {
   const { uirevision, yaxis } = fig.layout;
   const same = prev !== null && prev.uirevision === uirevision;
   const next = yaxis.range ?? null;
   const zoomed = same && prev.zoomed;
   const y = next === null ? null : zoomed ? prev.y ?? next : stabilize(same ? prev.y : null, next, settled);
-  const axes: Shown = { uirevision, y, zoomed };
+  const axes: AxesState = { uirevision, y, zoomed };
   if (y === null || y === next) return { figure: fig, axes };
   const stable: Axis = { ...yaxis, range: y, autorange: false };
   return { figure: { data: fig.data, layout: { ...fig.layout, yaxis: stable } }, axes };

@@ -103,9 +103,11 @@ type PLayout = Partial<PlotlyTypes.Layout>;
 export function applyUpdate(
   plotly: PlotlyApi, gd: HTMLElement, prev: Figure | null, u: Update, config: Partial<PlotlyTypes.Config>,
 ): Figure {
-  const data = (f: Figure) => f.data as unknown as Data;
-  // Plotly keeps the layout it is given and writes into it (a resize deletes its height,
-  // a zoom sets ranges): it gets a copy, so the figures compared here stay as built.
+  // Plotly keeps the layout and traces it is given and writes into them (a resize deletes
+  // the height, a zoom sets ranges, a legend click sets a trace's visible): it gets copies,
+  // so the figures compared here stay as built. Trace copies are shallow: the x, y and text
+  // arrays stay shared, which is what Plotly's diff (by identity) and textInPlace rely on.
+  const data = (f: Figure) => f.data.map((t) => ({ ...t })) as unknown as Data;
   const layout = (f: Figure) => structuredClone(f.layout) as unknown as PLayout;
   switch (u.kind) {
     case "none": return prev ?? u.figure;

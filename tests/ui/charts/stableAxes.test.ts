@@ -4,7 +4,7 @@ import { computeDesign } from "../../../src/model/compute.ts";
 import { DEFAULTS } from "../../../src/model/params.ts";
 import { fig03 } from "../../../src/charts/fig03.ts";
 import { DEFAULT_RANGES } from "../../../src/charts/ranges.ts";
-import { stabilize, stableAxes, type Shown } from "../../../src/ui/charts/stableAxes.ts";
+import { stabilize, stableAxes, type AxesState } from "../../../src/ui/charts/stableAxes.ts";
 
 type R = readonly [number, number];
 const range = fc.tuple(fc.double({ min: -1e3, max: 1e3, noNaN: true }), fc.double({ min: 1e-3, max: 1e3, noNaN: true }))
@@ -33,7 +33,7 @@ describe("ui/charts/stableAxes", () => {
   });
 
   test("dragging m from 2 to 4 mm in 0.1 mm steps rescales Fig. 3's y axis (Q ∝ m²) at most twice; settling refits it", () => {
-    let shown: Shown | null = null;
+    let shown: AxesState | null = null;
     const ranges: string[] = [];
     for (let m = 2; m <= 4.0001; m += 0.1) {
       const p = { ...DEFAULTS, m };
@@ -54,9 +54,9 @@ describe("ui/charts/stableAxes", () => {
   test("a zoomed chart keeps its range; a new uirevision (a new sweep range) starts afresh", () => {
     const p = { ...DEFAULTS };
     const fig = fig03.build(p, computeDesign(p), DEFAULT_RANGES);
-    const zoomed: Shown = { uirevision: fig.layout.uirevision, y: [1, 2], zoomed: true };
+    const zoomed: AxesState = { uirevision: fig.layout.uirevision, y: [1, 2], zoomed: true };
     expect(stableAxes(fig, zoomed, false).axes.y).toEqual([1, 2]);
-    const other: Shown = { ...zoomed, uirevision: `${fig.layout.uirevision}-other` };
+    const other: AxesState = { ...zoomed, uirevision: `${fig.layout.uirevision}-other` };
     expect(stableAxes(fig, other, false).axes.y).toEqual(fig.layout.yaxis.range);
   });
 });

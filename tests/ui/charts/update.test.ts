@@ -22,9 +22,12 @@ describe("ui/charts/update", () => {
     expect(planUpdate(null, build(2.5)).kind).toBe("new");
     expect(planUpdate(build(2.5), build(2.5)).kind).toBe("none");
     // Fig. 4 sweeps m: an edit of m moves only the design marker along the curve.
-    const u = planUpdate(build(2.5), build(3));
+    const prev = build(2.5);
+    const u = planUpdate(prev, build(3));
     expect(u.kind).toBe("data");
-    expect(u.figure.layout).not.toBe(build(3).layout);
+    // The layout is prev's own object (Plotly sees it unchanged), and so is every unchanged array.
+    expect(u.figure.layout).toBe(prev.layout);
+    expect(u.figure.data.map((t) => t.hovertemplate)).toEqual(prev.data.map((t) => t.hovertemplate));
   });
 
   test("planUpdate(): a layout or style change, or new hover text alone, is a full update", () => {

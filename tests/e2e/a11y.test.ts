@@ -1,6 +1,7 @@
 import { createRequire } from "node:module";
 import type { Browser, Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, test } from "vitest";
+import { scrollThroughCharts } from "./chartsSupport.ts";
 import { ARTIFACTS, BASE_URL, CHROMIUM, SKIP_REASON, launch } from "./support.ts";
 
 const AXE_PATH = createRequire(import.meta.url).resolve("axe-core/axe.min.js");
@@ -43,6 +44,14 @@ describe.skipIf(CHROMIUM === null)(`accessibility and layout (${CHROMIUM === nul
       await page.waitForSelector("[data-result='pump.flow']");
       const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
       expect(overflow).toBeLessThanOrEqual(0);
+      // The whole page with its charts drawn. A capture beyond the viewport shows what the
+      // browser skips rendering off-screen (content-visibility: auto) as blank: render all.
+      await page.locator("#charts").scrollIntoViewIfNeeded();
+      await page.waitForSelector("#charts[data-charts=ready]");
+      await scrollThroughCharts(page);
+      await page.addStyleTag({ content: "#results, #checks, #method { content-visibility: visible !important; }" });
+      await page.evaluate(() => window.scrollTo(0, 0)); // the sticky form at its place at the top
+      await page.waitForTimeout(500);
       await page.screenshot({ path: `${ARTIFACTS}/page-${width}x${height}.png`, fullPage: true });
       await page.close();
     });

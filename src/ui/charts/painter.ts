@@ -67,23 +67,64 @@ function downloadPng(plotly: PlotlyApi, card: ChartCard, built: Figure, theme: T
  * else (when allowed to be slow) Plotly.react; reconcile brings Plotly up to what a
  * patch put on screen.
  */
-export function createPainter(env: PainterEnv): ChartPainter {
-  const design = designCache();
-  const state = new Map<FigureKey, ChartState>();
-  const cardOf = (id: FigureKey) => env.cards.find((c) => c.id === id);
-  const build = (card: ChartCard): Figure => {
-    const { params, ranges } = env.store.get();
-    return card.spec.build(params, design(params), ranges);
-  };
-  const react = (plotly: PlotlyApi, card: ChartCard, from: ChartState | undefined, to: Figure, why: string): Figure => {
-    const u = planUpdate(from?.plotted ?? null, to);
-    window.__gpdBench?.update?.(card.id, why === "draw" ? u.kind : why);
-    // The config is read at the first draw only (applyUpdate), so one closure a chart.
-    const config = from === undefined ? plotConfig(plotly, () => downloadPng(plotly, card, build(card), env.theme(), env.width(card))) : {};
-    return applyUpdate(plotly, card.plot, from?.plotted ?? null, u, config);
-  };
+class ChartPainterImpl implements ChartPainter {
+  private readonly design = designCache();
+  private readonly state = new Map<FigureKey, ChartState>();
+
+  constructor(private readonly env: PainterEnv) {}
+
+  build(card: ChartCard): Figure {
+    const { params, ranges } = this.env.store.get();
+    return card.spec.build(params, this.design(params), ranges);
+  }
+
+  setZoomed(id: FigureKey, zoomed: boolean): void {
+    const s = this.state.get(id);
+    if (s !== undefined) s.axes.zoomed = zoomed;
+  }
+
+  plottedOnScreen(id: FigureKey): boolean {
+    const s = this.state.get(id);
+    if (s === undefined || s.shown === s.plotted) return false;
+    s.shown = s.plotted;
+    return true;
+  }
+
+  draw(slot: LoopSlot, slow: boolean): DrawResult {
+    const plotly = this.env.plotly();
+    const card = this.cardOf(slot.id);
+    if (plotly === null || card === undefined) return "skip";
+    const before = this.state.get(card.id);
+    const built = this.build(card);
+    const themed = themeFigure(built, this.env.theme(), this.env.width(card));
+    const { figure, axes } = stableAxes(themed, before?.axes ?? null, this.env.settled());
+    const done = before !== undefined && this.cheap(slot, card, before, figure, axes);
+    if (!done && !slow) return "slow";
+    if (!done) {
+      const plotted = this.react(plotly, card, before, figure, "draw");
+      this.state.set(card.id, { plotted, shown: plotted, axes });
+      slot.stale = false;
+      if (before === undefined) this.env.onFirstDraw(card);
+    }
+    card.setCaption(captionOf(built));
+    return "done";
+  }
+
+  reconcile(slot: LoopSlot): void {
+    const plotly = this.env.plotly();
+    const card = this.cardOf(slot.id);
+    const s = this.state.get(slot.id);
+    if (plotly === null || card === undefined || s === undefined || s.plotted === s.shown) return;
+    const plotted = this.react(plotly, card, s, s.shown, "reconcile");
+    Object.assign(s, { plotted, shown: plotted });
+  }
+
+  private cardOf(id: FigureKey): ChartCard | undefined {
+    return this.env.cards.find((c) => c.id === id);
+  }
+
   /** The cheap ways (nothing to do, a patch); false where a Plotly redraw is needed. */
-  const cheap = (slot: LoopSlot, card: ChartCard, before: ChartState, figure: Figure, axes: AxesState): boolean => {
+  private cheap(slot: LoopSlot, card: ChartCard, before: ChartState, figure: Figure, axes: AxesState): boolean {
     const u = planUpdate(before.shown, figure);
     if (u.kind === "none") { before.axes = axes; return true; }
     if (u.kind !== "data" || !patchTraces(card.plot, before.shown, u.figure)) return false;
@@ -91,42 +132,17 @@ export function createPainter(env: PainterEnv): ChartPainter {
     slot.stale = true;
     window.__gpdBench?.update?.(card.id, "patch");
     return true;
-  };
-  return {
-    build,
-    setZoomed(id, zoomed) { const s = state.get(id); if (s !== undefined) s.axes.zoomed = zoomed; },
-    plottedOnScreen(id) {
-      const s = state.get(id);
-      if (s === undefined || s.shown === s.plotted) return false;
-      s.shown = s.plotted;
-      return true;
-    },
-    draw(slot: LoopSlot, slow: boolean): DrawResult {
-      const plotly = env.plotly();
-      const card = cardOf(slot.id);
-      if (plotly === null || card === undefined) return "skip";
-      const before = state.get(card.id);
-      const built = build(card);
-      const themed = themeFigure(built, env.theme(), env.width(card));
-      const { figure, axes } = stableAxes(themed, before?.axes ?? null, env.settled());
-      const done = before !== undefined && cheap(slot, card, before, figure, axes);
-      if (!done && !slow) return "slow";
-      if (!done) {
-        const plotted = react(plotly, card, before, figure, "draw");
-        state.set(card.id, { plotted, shown: plotted, axes });
-        slot.stale = false;
-        if (before === undefined) env.onFirstDraw(card);
-      }
-      card.setCaption(captionOf(built));
-      return "done";
-    },
-    reconcile(slot: LoopSlot): void {
-      const plotly = env.plotly();
-      const card = cardOf(slot.id);
-      const s = state.get(slot.id);
-      if (plotly === null || card === undefined || s === undefined || s.plotted === s.shown) return;
-      const plotted = react(plotly, card, s, s.shown, "reconcile");
-      Object.assign(s, { plotted, shown: plotted });
-    },
-  };
+  }
+
+  private react(plotly: PlotlyApi, card: ChartCard, from: ChartState | undefined, to: Figure, why: "draw" | "reconcile"): Figure {
+    const u = planUpdate(from?.plotted ?? null, to);
+    window.__gpdBench?.update?.(card.id, why === "draw" ? u.kind : why);
+    // The config is read at the first draw only (applyUpdate), so one closure a chart.
+    const png = () => downloadPng(plotly, card, this.build(card), this.env.theme(), this.env.width(card));
+    return applyUpdate(plotly, card.plot, from?.plotted ?? null, u, from === undefined ? plotConfig(plotly, png) : {});
+  }
+}
+
+export function createPainter(env: PainterEnv): ChartPainter {
+  return new ChartPainterImpl(env);
 }

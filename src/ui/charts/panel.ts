@@ -4,7 +4,7 @@ import { FIGURES } from "../../charts/registry.ts";
 import type { FigureKey } from "../../charts/types.ts";
 import type { Store } from "../../state/store.ts";
 import { el } from "../dom.ts";
-import { createCard } from "./card.ts";
+import { createCard, type ChartCard } from "./card.ts";
 import { downloadText } from "./download.ts";
 import { createPainter } from "./painter.ts";
 import { loadPlotly, type PlotlyApi } from "./plotly.ts";
@@ -67,6 +67,30 @@ function whenChartsWanted(container: HTMLElement, load: () => void): void {
   io.observe(container);
 }
 
+/** Plot widths from a ResizeObserver: reading clientWidth between two charts' DOM writes forces a layout. */
+function plotWidths(cards: readonly ChartCard[]): (card: ChartCard) => number {
+  const widths = new Map<Element, number>();
+  const ro = new ResizeObserver((entries) => { for (const e of entries) widths.set(e.target, e.contentRect.width); });
+  for (const c of cards) ro.observe(c.plot);
+  return (card) => widths.get(card.plot) ?? card.plot.clientWidth;
+}
+
+/** Loads Plotly when the charts are wanted, with the panel's status; ready(plotly) once loaded. */
+function loadCharts(container: HTMLElement, status: HTMLElement, ready: (p: PlotlyApi) => void): void {
+  container.dataset.charts = "loading";
+  whenChartsWanted(container, () => {
+    loadPlotly().then((p) => {
+      status.textContent = "";
+      status.hidden = true;
+      container.dataset.charts = "ready";
+      ready(p);
+    }, (err: unknown) => {
+      status.textContent = `The charts could not be loaded: ${String(err)}`;
+      container.dataset.charts = "error";
+    });
+  });
+}
+
 /**
  * Mounts the chart panel (Figures 3–13) into `container` and keeps it in sync with
  * the store. Plotly is imported after first paint; until then the cards hold their size.
@@ -79,42 +103,24 @@ export function mountChartPanel(container: HTMLElement, store: Store): void {
   const cards = FIGURES.map((f) => createCard(f, store, onCsv));
   const status = el("p", { class: "chart-status", role: "status" }, ["Loading charts…"]);
   container.replaceChildren(el("h2", {}, ["Charts"]), status, el("div", { class: "chart-grid" }, cards.map((c) => c.element)));
-  container.dataset.charts = "loading";
   let plotly: PlotlyApi | null = null;
   let theme = readTheme();
   const settle = settleTimer(() => loop.invalidate());
-  const painter = createPainter({
-    store, cards, plotly: () => plotly, theme: () => theme, settled: settle.settled,
-    width: (card) => widths.get(card.plot) ?? card.plot.clientWidth,
-    onFirstDraw: (card) => listen(card.plot, (zoomed) => painter.setZoomed(card.id, zoomed), () => {
-      // A redraw by Plotly itself shows the data it holds: over a patch, that is old data.
-      // (Checked after the call that drew, so our own redraws, which leave nothing stale, pass.)
-      setTimeout(() => {
-        const slot = slots.find((s) => s.id === card.id);
-        if (slot !== undefined && painter.plottedOnScreen(card.id)) loop.redraw(slot);
-      }, 0);
-    }),
-  });
   const slots: LoopSlot[] = cards.map((c) => ({ id: c.id, element: c.element, visible: false, dirty: true, stale: false, slow: false, blocked: false }));
-  // Plot widths from a ResizeObserver: reading clientWidth between two charts' DOM writes forces a layout.
-  const widths = new Map<Element, number>();
-  const ro = new ResizeObserver((entries) => { for (const e of entries) widths.set(e.target, e.contentRect.width); });
-  for (const c of cards) ro.observe(c.plot);
+  // A redraw by Plotly itself (resize, legend click) shows the data it holds: over a patch,
+  // old data. Checked after the call that drew, so our own redraws (nothing stale) pass.
+  const redrawnByPlotly = (i: number) => () => setTimeout(() => {
+    const slot = slots[i];
+    if (slot !== undefined && painter.plottedOnScreen(slot.id)) loop.redraw(slot);
+  }, 0);
+  const painter = createPainter({
+    store, cards, plotly: () => plotly, theme: () => theme, settled: settle.settled, width: plotWidths(cards),
+    onFirstDraw: (card) => listen(card.plot, (zoomed) => painter.setZoomed(card.id, zoomed), redrawnByPlotly(cards.indexOf(card))),
+  });
   const loop = createRenderLoop(slots, painter);
   // Hover and the PNG button read Plotly's state: bring a patched chart up to date first.
   for (const [i, c] of cards.entries()) c.plot.addEventListener("pointerenter", () => { const s = slots[i]; if (s !== undefined) loop.reconcileNow(s); });
   store.subscribe(() => { for (const c of cards) c.range?.sync(); settle.edited(); loop.invalidate(); });
   matchMedia("(prefers-color-scheme: dark)").addEventListener("change", () => { theme = readTheme(); loop.invalidate(); });
-  whenChartsWanted(container, () => {
-    loadPlotly().then((p) => {
-      plotly = p;
-      status.textContent = "";
-      status.hidden = true;
-      container.dataset.charts = "ready";
-      loop.invalidate();
-    }, (err: unknown) => {
-      status.textContent = `The charts could not be loaded: ${String(err)}`;
-      container.dataset.charts = "error";
-    });
-  });
+  loadCharts(container, status, (p) => { plotly = p; loop.invalidate(); });
 }

@@ -1,3 +1,4 @@
+import fc from "fast-check";
 import { readFileSync } from "node:fs";
 import { createRequire } from "node:module";
 import type { Browser, Page } from "playwright-core";
@@ -121,6 +122,47 @@ describe.skipIf(CHROMIUM === null)(`chart panel (${CHROMIUM === null ? SKIP_REAS
       expect(svgOf(now.before), `Fig. ${id}: patch = Plotly`).toEqual(svgOf(after));
       await page.waitForTimeout(600);
     }
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  test("property: after any edit of m, x1 or z1, each patched chart equals Plotly's own redraw of it", async () => {
+    const { page, errors } = await open();
+    await page.locator('[data-figure="7"]').scrollIntoViewIfNeeded();
+    await page.waitForTimeout(300);
+    const edit = fc.oneof(
+      fc.record({ field: fc.constant("m"), value: fc.integer({ min: 15, max: 40 }).map((v) => String(v / 10)) }),
+      fc.record({ field: fc.constant("x1"), value: fc.integer({ min: -40, max: 60 }).map((v) => String(v / 100)) }),
+      fc.record({ field: fc.constant("z1"), value: fc.integer({ min: 9, max: 30 }).map(String) }),
+    );
+    let patched = 0;
+    await fc.assert(fc.asyncProperty(fc.array(edit, { minLength: 2, maxLength: 4 }), async (edits) => {
+      for (const e of edits) {
+        // In one page task: the edit, the next frame, then each chart's SVG before and after
+        // pointer entry (which makes Plotly redraw a patched chart from the new data).
+        const out = await page.evaluate(async ({ field, value }) => {
+          const input = document.querySelector(`input[name=${field}]`) as HTMLInputElement;
+          input.value = value;
+          input.dispatchEvent(new Event("input", { bubbles: true }));
+          await new Promise<void>((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+          const svg = (root: Element) => ["d", "transform", "display"].map((a) =>
+            [...root.querySelectorAll(".scatterlayer path.js-line, .scatterlayer path.point")].map((el) => el.getAttribute(a)).join("|")).join("#");
+          return ["7", "8", "9", "10"].map((id) => {
+            const root = document.querySelector(`[data-figure="${id}"] .js-plotly-plot`) as HTMLElement & { data: unknown[] };
+            const data = JSON.stringify(root.data);
+            const shown = svg(root);
+            root.dispatchEvent(new PointerEvent("pointerenter"));
+            return { id, wasPatch: JSON.stringify(root.data) !== data, shown, plotly: svg(root) };
+          });
+        }, e);
+        for (const c of out) {
+          if (!c.wasPatch) continue;
+          patched++;
+          expect(c.shown, `Fig. ${c.id} after ${e.field} = ${e.value}`).toBe(c.plotly);
+        }
+      }
+    }), { numRuns: 6, seed: 4242 });
+    expect(patched, "some edits were patches").toBeGreaterThan(5);
     expect(errors).toEqual([]);
     await page.close();
   });

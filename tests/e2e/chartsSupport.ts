@@ -56,12 +56,14 @@ export interface ChartDom {
 }
 
 /**
- * In one task sequence inside the page (no round trips, so well within the 150 ms after
- * which idle time reconciles): the chart's SVG and Plotly data, then an input event on
- * `field`, then the same after the next frame, and (with `enter`) after a pointerenter.
+ * In one task inside the page (no round trips, so nothing else can run in between, such
+ * as the idle catch-up 150 ms after an edit): the chart's SVG and Plotly data, then an
+ * input event on `field` (the first edit within a frame is drawn in the input task
+ * itself), the same again, and (with `enter`) after a pointerenter. Synchronous on
+ * purpose: V8 may collect a promise that only the debugger protocol awaits.
  */
 export function editInPage(page: Page, figure: string, field: string | null, value: string, enter = false): Promise<{ before: ChartDom; after: ChartDom; entered: ChartDom | null }> {
-  return page.evaluate(async ([fig, name, v, pointer]) => {
+  return page.evaluate(([fig, name, v, pointer]) => {
     const root = document.querySelector(`[data-figure="${fig}"] .js-plotly-plot`) as (HTMLElement & { data?: PlottedTrace[] }) | null;
     const attrs = (sel: string, a: string) => [...(root?.querySelectorAll(sel) ?? [])].map((e) => e.getAttribute(a));
     const dom = (): ChartDom => ({
@@ -73,7 +75,6 @@ export function editInPage(page: Page, figure: string, field: string | null, val
     const before = dom();
     const input = name === null ? null : document.querySelector(`input[name=${name}]`) as HTMLInputElement;
     if (input !== null) { input.value = v; input.dispatchEvent(new Event("input", { bubbles: true })); }
-    await new Promise<void>((r) => requestAnimationFrame(() => setTimeout(r, 0)));
     const after = dom();
     if (!pointer) return { before, after, entered: null };
     root?.dispatchEvent(new PointerEvent("pointerenter"));

@@ -23,7 +23,7 @@ export interface BenchHook {
   /** A chart was drawn at `at`; inFrame: in an animation frame (on screen after it), else before the next one. */
   drawn(id: FigureKey, at: number, inFrame: boolean): void;
   frameEnd(at: number): void;
-  /** How a chart was updated (update.ts UpdateKind, or "patch"). */
+  /** How a chart was updated: update.ts UpdateKind, "patch", or "reconcile" (Plotly catching up). */
   update?(id: FigureKey, kind: string): void;
   /** Plotly's state of the chart caught up with what it shows. */
   reconciled?(id: FigureKey, at: number): void;

@@ -17,7 +17,13 @@ function rows(t: Trace): string[][] {
   const gap = t.meta.role === "gap";
   // Gap reasons are joined with Plotly's hover line break; a CSV note reads "; " instead.
   const note = (i: number): string => (t.text?.[i] ?? "").split(HOVER_BREAK).join("; ");
-  return t.x.map((x, i) => [t.name, num(x), gap ? "" : num(t.y[i]), gap ? note(i) : t.y[i] === null ? "gap" : ""]);
+  const out: string[][] = [];
+  t.x.forEach((x, i) => {
+    // The gap trace's undrawn point (no gaps: it only keeps the legend entry) is no data.
+    if (gap && t.y[i] === null) return;
+    out.push([t.name, num(x), gap ? "" : num(t.y[i]), gap ? note(i) : t.y[i] === null ? "gap" : ""]);
+  });
+  return out;
 }
 
 /**

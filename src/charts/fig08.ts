@@ -6,7 +6,7 @@ import { sweepGrid } from "./grid.ts";
 import { figureLayout, fitAxes } from "./layout.ts";
 import { DEFAULT_RANGES, rangeSpec } from "./ranges.ts";
 import { seriesColor } from "./style.ts";
-import { curveTrace, gapTrace, levelTrace, markerTrace, yAt, type Curve } from "./traces.ts";
+import { curveTrace, levelTrace, markerTrace, yAt, type Curve } from "./traces.ts";
 import type { FigureSpec } from "./types.ts";
 
 const title = "Fig. 8 · Minimum number of teeth z_min against the pressure angle α";
@@ -39,7 +39,7 @@ export const fig08: FigureSpec = {
       ...curves.map((c) => curveTrace(c, ALPHA)),
       // The value is in the caption, not the name (a changing name redraws the whole chart).
       levelTrace("design z₁", "limit", ALPHA, Z_MIN, x0, x1, p.z1),
-      markerTrace(marks, ALPHA, Z_MIN), gapTrace(curves, ALPHA),
+      markerTrace(marks, ALPHA, Z_MIN),
     ], figureLayout({ title, caption: `${caption}; design z₁ = ${p.z1}`, x: ALPHA, y: Z_MIN, uirevision: `8:${range.from}~${range.to}` }));
   },
 };

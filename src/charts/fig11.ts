@@ -7,7 +7,7 @@ import { sweepGrid } from "./grid.ts";
 import { figureLayout, fitAxes } from "./layout.ts";
 import { DEFAULT_RANGES, rangeSpec } from "./ranges.ts";
 import { seriesColor } from "./style.ts";
-import { curveTrace, gapTrace, markerTrace, yAt, type Curve } from "./traces.ts";
+import { curveTrace, markerTrace, yAt, type Curve } from "./traces.ts";
 import type { FigureSpec } from "./types.ts";
 
 const title = "Fig. 11 · Minimum teeth z_min of a gear cut by a pinion-type cutter against its teeth z₀";
@@ -33,7 +33,7 @@ export function alphaCurves(alpha: number, y: Quantity, samplesAt: (a: number) =
   }));
 }
 
-/** [P] Fig. 11: [P] eq. 6 against z0 for α = 15…30° (and the design's α). */
+/** [P] Fig. 11: [P] eq. 6 against z0 for α = 15…30° (and the design's α); a closed form, so no gaps and no gap trace. */
 export const fig11: FigureSpec = {
   id: "11", title, caption,
   build(p, _result, ranges = DEFAULT_RANGES) {
@@ -43,6 +43,6 @@ export const fig11: FigureSpec = {
       (a) => xs.map((x) => ({ x, y: zMinCutter(x, p.haStar, degToRad(a)), reason: null })));
     const own = curves.find((c) => c.role === "V");
     const marks = own === undefined ? [] : [{ x: p.z0, y: yAt(own.samples, p.z0) }];
-    return fitAxes([...curves.map((c) => curveTrace(c, Z0)), markerTrace(marks, Z0, Z_MIN), gapTrace(curves, Z0)], figureLayout({ title, caption, x: Z0, y: Z_MIN, uirevision: `11:${range.from}~${range.to}` }));
+    return fitAxes([...curves.map((c) => curveTrace(c, Z0)), markerTrace(marks, Z0, Z_MIN)], figureLayout({ title, caption, x: Z0, y: Z_MIN, uirevision: `11:${range.from}~${range.to}` }));
   },
 };

@@ -6,7 +6,7 @@ import { PHI1, Q_FLOW } from "./axes.ts";
 import { geometryFailure } from "./failure.ts";
 import { figureLayout, fitAxes } from "./layout.ts";
 import { COLOR_V } from "./style.ts";
-import { curveTrace, gapTrace, levelTrace } from "./traces.ts";
+import { curveTrace, levelTrace } from "./traces.ts";
 import type { Curve } from "./traces.ts";
 import type { FigureSpec, Trace } from "./types.ts";
 
@@ -62,7 +62,7 @@ export const fig13: FigureSpec = {
     const { curve, why } = flowCurve(p, result);
     // The subtitle holds no number (as above): δ and f stand in the results beside it.
     const facts = why === null ? "δ = (Qmax − Qmin)/Qmean, ripple frequency f = z₁n/60" : `not drawn: ${why}`;
-    return fitAxes([curveTrace(curve, PHI1), ...levels(why === null ? result.pump : null), gapTrace([curve], PHI1)], figureLayout({
+    return fitAxes([curveTrace(curve, PHI1), ...levels(why === null ? result.pump : null)], figureLayout({
       title, caption: `${caption}. ${ASSUMPTION}. ${facts}`, x: PHI1, y: Q_FLOW, uirevision: "13",
       xaxis: { range: [0, FULL_TURN_DEG], autorange: false },
     }));

@@ -37,7 +37,10 @@ export function markerTrace(points: readonly { x: number; y: Num }[], x: Quantit
 
 /**
  * Hover-only markers at the gaps of all curves, on a hidden 0…1 axis near the
- * bottom of the plot (no invented y value), text = curve name and reason.
+ * bottom of the plot (no invented y value), text = curve name and reason. Without
+ * gaps it holds one undrawn point (y null): Plotly drops an empty trace from the
+ * legend, and an entry that came and went with the gaps would move the plot area by
+ * a legend row while the user edits.
  */
 export function gapTrace(curves: readonly Curve[], x: Quantity): Trace {
   const byX = new Map<number, string[]>();
@@ -50,9 +53,12 @@ export function gapTrace(curves: readonly Curve[], x: Quantity): Trace {
     }
   }
   const xs = [...byX.keys()].sort((a, b) => a - b);
+  const none = xs.length === 0;
+  const anyX = curves[0]?.samples[0]?.x ?? 0;
   return {
-    type: "scatter", mode: "markers", name: "Not buildable (hover)", x: xs, y: xs.map(() => GAP_MARK_Y),
-    yaxis: "y2", text: xs.map((v) => (byX.get(v) ?? []).join("<br>")), connectgaps: false,
+    type: "scatter", mode: "markers", name: "Not buildable (hover)", x: none ? [anyX] : xs,
+    y: none ? [null] : xs.map(() => GAP_MARK_Y), yaxis: "y2",
+    text: none ? [""] : xs.map((v) => (byX.get(v) ?? []).join("<br>")), connectgaps: false,
     marker: { color: COLOR_GAP, size: 7, symbol: "x-thin", line: { color: COLOR_GAP, width: 1.5 } },
     hovertemplate: `${x.symbol} = %{x}<br>%{text}<extra>gap</extra>`,
     meta: { role: "gap", unitX: x.unit, unitY: "" },

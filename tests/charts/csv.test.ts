@@ -17,7 +17,11 @@ describe("figureCsv()", () => {
     expect(lines[0]).toBe("curve,Teeth of gear 1 z₁,Flow Q (l/min),note");
     expect(lines).toContain(`"V: design shifts x₁, x₂",13,${r.pump.flow},`);
     expect(lines).toContain(`Current design,13,${r.pump.flow},`);
-    expect(lines.length - 1).toBe(fig.data.reduce((n, t) => n + t.x.length, 0));
+    // Every point of every trace, but not the gap trace's undrawn point (Fig. 3 of paperV has no gap).
+    const gapTrace = fig.data.find((t) => t.meta.role === "gap");
+    expect(gapTrace?.y).toEqual([null]);
+    expect(lines.length - 1).toBe(fig.data.reduce((n, t) => n + t.x.length, 0) - 1);
+    expect(lines.some((l) => l.startsWith("Not buildable"))).toBe(false);
   });
 
   test("figureCsv() writes a gap as an empty y with its reason", () => {

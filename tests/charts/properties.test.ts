@@ -74,6 +74,25 @@ describe("figure properties over valid designs", () => {
     }), RUNS);
   });
 
+  test("Figures 3–7, 9 and 12 keep the same legend for every design: no trace is ever empty", () => {
+    // Plotly drops an empty trace from the legend; an entry that came and went with the
+    // data would move the plot area by a legend row while the user edits.
+    const legend = (fig: Figure) => fig.data.filter((t) => Math.min(t.x.length, t.y.length) > 0).map((t) => t.name);
+    const ids = [...NV, "9", "12"] as const;
+    const first = new Map<string, string[]>();
+    fc.assert(fc.property(fc.oneof(pumpParams, validParams), (p) => {
+      for (const id of ids) {
+        const fig = build(id, p);
+        expect(legend(fig), `figure ${id}`).toEqual(fig.data.map((t) => t.name));
+        // Figure 12's legend names the design's α; the others name only fixed things.
+        if (id === "12") continue;
+        const seen = first.get(id) ?? legend(fig);
+        first.set(id, seen);
+        expect(legend(fig), `figure ${id}`).toEqual(seen);
+      }
+    }), RUNS);
+  });
+
   test("N and V coincide when x1 = x2 = 0 (Figures 3–7)", () => {
     fc.assert(fc.property(pumpParams, (q) => {
       const p = { ...q, x1: 0, x2: 0 };

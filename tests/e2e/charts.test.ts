@@ -66,9 +66,11 @@ describe.skipIf(CHROMIUM === null)(`chart panel (${CHROMIUM === null ? SKIP_REAS
     expect(csv).toContain(`Current design,${marker?.x[0]},${marker?.y[0]},`);
     const v = traces.find((t) => t.name.startsWith("V:"));
     for (let i = 0; i < (v?.x.length ?? 0); i += 7) expect(csv).toContain(`,${v?.x[i]},${v?.y[i] ?? ""},`);
-    // A "# title — caption" line, the header, one row per plotted point.
+    // A "# title — caption" line, the header, one row per plotted point (the gap trace's
+    // undrawn point, there when nothing fails, is no data).
     expect(csv).toMatch(/^# Fig\. 3 · /);
-    expect(csv.trimEnd().split("\r\n")).toHaveLength(2 + traces.reduce((n, t) => n + t.x.length, 0));
+    const points = traces.reduce((n, t) => n + t.y.filter((y) => t.name !== "Not buildable (hover)" || y !== null).length, 0);
+    expect(csv.trimEnd().split("\r\n")).toHaveLength(2 + points);
     expect(errors).toEqual([]);
     await page.close();
   });
@@ -217,7 +219,8 @@ describe.skipIf(CHROMIUM === null)(`chart panel (${CHROMIUM === null ? SKIP_REAS
     // Patched, Plotly not called yet; pointer entry brings it up to date in the same task.
     expect([marker(after), marker(entered)], "caught up on pointer entry").toEqual([2.5, 3.1]);
     // And a real hover at the marker's new position reads the new design.
-    const dot = await card.locator(".scatterlayer .trace").last().locator("path.point").first().boundingBox();
+    const index = after.data.findIndex((t) => t.name === "Current design");
+    const dot = await card.locator(".scatterlayer .trace").nth(index).locator("path.point").first().boundingBox();
     if (dot === null) throw new Error("no design marker");
     await page.mouse.move(dot.x + dot.width / 2, dot.y + dot.height / 2);
     await expect.poll(() => card.locator(".hoverlayer").textContent(), { timeout: 3000 }).toMatch(/m = 3\.10? mm/);

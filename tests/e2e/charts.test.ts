@@ -129,14 +129,10 @@ describe.skipIf(CHROMIUM === null)(`chart panel (${CHROMIUM === null ? SKIP_REAS
     await page.close();
   });
 
-  // Skipped, and why: under load (the whole suite at once) this property finds sequences
-  // (e.g. …, x1 = −0.35 on Fig. 7) where a patched curve stands ≈ 16 px off in y from
-  // Plotly's own redraw of the same data; alone it passes. Measured: Plotly's plot area
-  // moves by one legend row (bottom margin 130 ↔ 149 px) when a legend entry appears or
-  // goes (a trace that becomes empty or not), and a patch drawn before that uses the old
-  // mapping. Declining such patches was not enough; Plotly corrects it within 150 ms of
-  // the last edit. Open (see the closing note).
-  test.skip("property (skipped: finds a ≈ 16 px patch offset under load when the legend changes rows; open): after any edit of m, x1 or z1, each patched chart equals Plotly's own redraw of it", async () => {
+  // Found, and fixed: a trace that empties or fills makes Plotly drop or add its legend
+  // entry, which moves the plot area by a legend row (a patch or a traces-only redraw kept
+  // the old one); and Plotly cuts a line 20 plot sizes off the plot, which a patch does not.
+  test("property: after any edit of m, x1 or z1, each patched chart equals Plotly's own redraw of it", async () => {
     const { page, errors } = await open();
     await page.locator('[data-figure="7"]').scrollIntoViewIfNeeded();
     await page.waitForTimeout(300);

@@ -9,8 +9,9 @@ import type { Figure, Num, Trace } from "../../charts/types.ts";
  * chart); Plotly's own state (hover) is brought up to date later, in idle time, by a
  * real Plotly.react (see painter.ts). A gap that opens or closes adds or removes line
  * segments and markers (clones of the ones drawn). What the fast path does not cover
- * (a step line, a trace with nothing drawn to clone, a missing node) makes it decline
- * before it writes, and the caller falls back to Plotly.react.
+ * (a step line, a trace with nothing drawn to clone, a line Plotly would clip far off
+ * the plot, a missing node) makes it decline before it writes, and the caller falls
+ * back to Plotly.react.
  */
 
 /** The parts of a Plotly axis the patch reads (Plotly internals, stable since v1). */
@@ -20,14 +21,24 @@ interface AxisLike {
   /** On after a double click (a reset): the range then follows the data, which a patch cannot. */
   autorange?: boolean | string;
   _id: string;
+  /** Length of the axis on screen, px. */
+  _length: number;
 }
+
+/**
+ * Plotly clips a line to a box this many plot sizes beyond the plot area (its
+ * scatter constant maxScreensAway); a patch declines a line that reaches beyond it.
+ */
+const MAX_SCREENS_AWAY = 20;
+const inReach = (px: number, len: number) => px >= -len * MAX_SCREENS_AWAY && px <= len * (1 + MAX_SCREENS_AWAY);
 
 interface TraceGroup extends SVGGElement {
   __data__?: readonly [{ trace?: { index?: number } }];
 }
 
 interface PlotRoot extends HTMLElement {
-  _fullData?: readonly ({ visible?: boolean | string } | undefined)[];
+  /** visible: "legendonly" when the user hid the trace, false when Plotly hid it (no points). */
+  _fullData?: readonly ({ visible?: boolean | "legendonly" } | undefined)[];
   _fullLayout?: Record<string, unknown> & { _plots?: Record<string, { layerClipId?: string | null } | undefined> };
 }
 
@@ -36,7 +47,8 @@ type Write = () => void;
 /** A fixed-range axis of the chart, or null (missing, or autoranged: see AxisLike). */
 function axisOf(gd: PlotRoot, key: string): AxisLike | null {
   const a = gd._fullLayout?.[key] as Partial<AxisLike> | undefined;
-  const ok = a !== undefined && typeof a.c2p === "function" && Array.isArray(a.range) && typeof a._id === "string" && a.autorange !== true;
+  const ok = a !== undefined && typeof a.c2p === "function" && Array.isArray(a.range) && typeof a._id === "string"
+    && typeof a._length === "number" && a.autorange !== true;
   return ok ? (a as AxisLike) : null;
 }
 
@@ -61,8 +73,11 @@ function traceGroups(gd: HTMLElement): Map<number, TraceGroup> {
 
 const finite = (v: Num | undefined): v is number => typeof v === "number" && Number.isFinite(v);
 
-/** Pixel points of the trace, split into runs at gaps (connectgaps: false), like Plotly's linePoints. */
-function segments(t: Trace, xa: AxisLike, ya: AxisLike): [number, number][][] {
+/**
+ * Pixel points of the trace, split into runs at gaps (connectgaps: false), like Plotly's
+ * linePoints; null when a point lies beyond Plotly's clip box (it would cut the line there).
+ */
+function segments(t: Trace, xa: AxisLike, ya: AxisLike): [number, number][][] | null {
   const out: [number, number][][] = [];
   let run: [number, number][] | null = null;
   const n = Math.min(t.x.length, t.y.length);
@@ -70,8 +85,11 @@ function segments(t: Trace, xa: AxisLike, ya: AxisLike): [number, number][][] {
     const x = t.x[i];
     const y = t.y[i];
     if (!finite(x) || !finite(y)) { run = null; continue; }
+    const px = xa.c2p(x);
+    const py = ya.c2p(y);
+    if (!inReach(px, xa._length) || !inReach(py, ya._length)) return null;
     if (run === null) { run = []; out.push(run); }
-    run.push([xa.c2p(x), ya.c2p(y)]);
+    run.push([px, py]);
   }
   return out;
 }
@@ -102,6 +120,7 @@ function traceWrites(t: Trace, g: TraceGroup, xa: AxisLike, ya: AxisLike, hide: 
   const writes: Write[] = [];
   if (t.mode !== "markers") {
     const segs = segments(t, xa, ya);
+    if (segs === null) return null;
     const paths = resized(g.querySelectorAll<SVGPathElement>(":scope > g.lines > path.js-line"), segs.length, writes);
     if (paths === null) return null;
     segs.forEach((s, k) => { const p = paths[k]; const d = `M${s.join("L")}`; writes.push(() => p?.setAttribute("d", d)); });
@@ -139,8 +158,14 @@ export function patchTraces(gd: HTMLElement, shown: Figure, next: Figure): boole
   for (const [i, t] of next.data.entries()) {
     const old = shown.data[i];
     if (old === t || (old?.x === t.x && old.y === t.y)) continue;
+    const visible = root._fullData?.[i]?.visible;
     // A trace the user hid in the legend is not drawn: Plotly draws its new data when shown.
-    if (root._fullData?.[i]?.visible !== true) continue;
+    if (visible === "legendonly") continue;
+    // Plotly hides an empty trace with its legend entry (visible: false); an entry that
+    // appears or goes changes the legend's rows and so moves the plot area.
+    const empty = Math.min(t.x.length, t.y.length) === 0;
+    if (visible === false && empty) continue;
+    if (visible !== true || empty) return false;
     const g = groups.get(i);
     const ya = axisOf(root, t.yaxis === "y2" ? "yaxis2" : "yaxis");
     if (g === undefined || ya === null) return false;

@@ -42,7 +42,8 @@ export function share<T>(prev: unknown, next: T): T {
  * - data: only trace x, y (and hover text) changed, the layout (so the axis ranges)
  *   did not: Plotly.react with a zero-length transition, which redraws the traces
  *   only (no axes, legend, titles, margins): ≈ 3–5 ms instead of ≈ 10–20 ms;
- * - full: anything else (axis range, names, titles, styles, trace count): a plain
+ * - full: anything else (axis range, names, titles, styles, trace count, a trace that
+ *   empties or fills, so its legend entry goes or comes): a plain
  *   Plotly.react. (A layout-only react for a range change, then the data step, measured
  *   no faster than one full react.)
  */
@@ -56,6 +57,9 @@ export interface Update {
 
 const DATA_KEYS = new Set(["x", "y", "text"]);
 
+/** No point at all (Plotly's trace length is the shorter of x and y). */
+const isEmpty = (t: Trace): boolean => Math.min(t.x.length, t.y.length) === 0;
+
 /** Plan the update from prev (null before the first draw) to next. */
 export function planUpdate(prev: Figure | null, next: Figure): Update {
   if (prev === null) return { kind: "new", figure: next };
@@ -68,6 +72,9 @@ export function planUpdate(prev: Figure | null, next: Figure): Update {
   for (const [i, t] of figure.data.entries()) {
     const old = prev.data[i];
     if (old === undefined || t === old) continue;
+    // Plotly hides an empty trace with its legend entry: one that empties or fills changes
+    // the legend, and with it the margins (a traces-only redraw would keep the old ones).
+    if (isEmpty(t) !== isEmpty(old)) return { kind: "full", figure };
     for (const k of new Set([...Object.keys(t), ...Object.keys(old)]) as Set<keyof Trace>) {
       if (t[k] === old[k]) continue;
       if (!DATA_KEYS.has(k)) return { kind: "full", figure };

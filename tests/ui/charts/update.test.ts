@@ -38,4 +38,15 @@ describe("ui/charts/update", () => {
     const texted = (s: string): Figure => ({ ...a, data: a.data.map((t, i) => (i === 0 ? { ...t, text: t.x.map(() => s) } : t)) });
     expect(planUpdate(texted("a"), texted("b")).kind).toBe("full");
   });
+
+  test("planUpdate(): a trace that empties or fills is a full update (Plotly then drops or adds its legend entry)", () => {
+    const a = build(2.5);
+    const i = a.data.findIndex((t) => t.meta.role === "marker");
+    const emptied: Figure = { ...a, data: a.data.map((t, k) => (k === i ? { ...t, x: [], y: [] } : t)) };
+    expect(planUpdate(a, emptied).kind).toBe("full");
+    expect(planUpdate(emptied, a).kind).toBe("full");
+    // Other x and y alone stay a data update.
+    const moved: Figure = { ...a, data: a.data.map((t, k) => (k === i ? { ...t, x: [3], y: [1] } : t)) };
+    expect(planUpdate(a, moved).kind).toBe("data");
+  });
 });

@@ -19,8 +19,8 @@ function rows(t: Trace): string[][] {
   const note = (i: number): string => (t.text?.[i] ?? "").split(HOVER_BREAK).join("; ");
   const out: string[][] = [];
   t.x.forEach((x, i) => {
-    // The gap trace's undrawn point (no gaps: it only keeps the legend entry) is no data.
-    if (gap && t.y[i] === null) return;
+    // The undrawn point of a gap or crossing trace without any (it keeps the legend entry) is no data.
+    if ((gap || t.meta.role === "crossing") && t.y[i] === null) return;
     out.push([t.name, num(x), gap ? "" : num(t.y[i]), gap ? note(i) : t.y[i] === null ? "gap" : ""]);
   });
   return out;

@@ -30,10 +30,12 @@ export function crossings(a: readonly Sample[], b: readonly Sample[]): { x: numb
   return out;
 }
 
-function crossingTrace(points: readonly { x: number; y: number }[]): Trace {
+/** The crossings as markers; without one, an undrawn point keeps the legend entry (see gapTrace). */
+function crossingTrace(points: readonly { x: number; y: number }[], anyX: number): Trace {
+  const none = points.length === 0;
   return {
     type: "scatter", mode: "markers", name: "equal root slides (Fig. 1 curve s)",
-    x: points.map((p) => p.x), y: points.map((p) => p.y), connectgaps: false,
+    x: none ? [anyX] : points.map((p) => p.x), y: none ? [null] : points.map((p) => p.y), connectgaps: false,
     marker: { color: "#8a8a8a", size: 10, symbol: "diamond-open", line: { width: 2 } },
     hovertemplate: "crossing at z₁ ≈ %{x:.2f}<br>ϑ = %{y:.3f}<extra></extra>",
     meta: { role: "crossing", unitX: "", unitY: "" },
@@ -52,7 +54,7 @@ export const fig10: FigureSpec = {
       : `ϑA1 = ϑB2 at z₁ ≈ ${cross.map((c) => fmt(c.x)).join(", ")}`;
     const marks = (["A1", "B2"] as const).map((k) => ({ x: p.z1, y: designSlide(result, k) }));
     return fitAxes([
-      ...curves.map((c) => curveTrace(c, Z1)), crossingTrace(cross), markerTrace(marks, Z1, THETA), gapTrace(curves, Z1),
+      ...curves.map((c) => curveTrace(c, Z1)), crossingTrace(cross, p.z1), markerTrace(marks, Z1, THETA), gapTrace(curves, Z1),
     ], figureLayout({
       title, caption: `${caption}; ${fixedWheel(p)}`, x: Z1, y: THETA, notes: [note],
       uirevision: `10:${range.from}~${range.to}`, yaxis: slideAxis(curves),

@@ -74,11 +74,11 @@ describe("figure properties over valid designs", () => {
     }), RUNS);
   });
 
-  test("Figures 3–7, 9 and 12 keep the same legend for every design: no trace is ever empty", () => {
+  test("Figures 3–7, 9, 10 and 12 keep the same legend for every design: no trace is ever empty", () => {
     // Plotly drops an empty trace from the legend; an entry that came and went with the
     // data would move the plot area by a legend row while the user edits.
     const legend = (fig: Figure) => fig.data.filter((t) => Math.min(t.x.length, t.y.length) > 0).map((t) => t.name);
-    const ids = [...NV, "9", "12"] as const;
+    const ids = [...NV, "9", "10", "12"] as const;
     const first = new Map<string, string[]>();
     fc.assert(fc.property(fc.oneof(pumpParams, validParams), (p) => {
       for (const id of ids) {

@@ -141,9 +141,10 @@ describe.skipIf(CHROMIUM === null)(`chart panel (${CHROMIUM === null ? SKIP_REAS
       fc.record({ field: fc.constant("x1"), value: fc.integer({ min: -40, max: 60 }).map((v) => String(v / 100)) }),
       fc.record({ field: fc.constant("z1"), value: fc.integer({ min: 9, max: 30 }).map(String) }),
     );
-    // The SVG a test compares, as one string (line paths, marker positions and visibility).
+    // The SVG a test compares, as one string (line paths, marker positions, visibility, and the
+    // inline style, clip and class of each element, which a clone from a kept element must match).
     await page.evaluate(() => {
-      (window as unknown as { chartSvg: (root: Element) => string }).chartSvg = (root) => ["d", "transform", "display"].map((a) =>
+      (window as unknown as { chartSvg: (root: Element) => string }).chartSvg = (root) => ["d", "transform", "display", "style", "clip-path", "class"].map((a) =>
         [...root.querySelectorAll(".scatterlayer path.js-line, .scatterlayer path.point")].map((el) => el.getAttribute(a)).join("|")).join("#");
     });
     let patched = 0;
@@ -179,7 +180,7 @@ describe.skipIf(CHROMIUM === null)(`chart panel (${CHROMIUM === null ? SKIP_REAS
           expect(c.shown, `Fig. ${c.id} after ${e.field} = ${e.value}`).toBe(drawn[k]);
         }
       }
-    }), { numRuns: 6, seed: 4242 });
+    }), { numRuns: 8, seed: 4242 });
     expect(patched, "some edits were patches").toBeGreaterThan(5);
     expect(errors).toEqual([]);
     await page.close();

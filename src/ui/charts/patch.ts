@@ -97,37 +97,68 @@ function segments(t: Trace, xa: AxisLike, ya: AxisLike): [number, number][][] | 
 const within = (v: number, r: readonly [number, number]) => v >= Math.min(r[0], r[1]) && v <= Math.max(r[0], r[1]);
 
 /**
- * n elements like the ones in `have`: the existing ones first, then clones of the last
- * (Plotly styles them inline, so a clone looks the same); surplus ones are removed when
- * the writes run. Null when there is none to clone.
+ * Elements Plotly drew for a trace, kept to clone when a trace that now has none (all
+ * gaps) gets points again: by chart, trace index, kind and the trace's style (Plotly
+ * styles its elements inline from the trace's attributes, and a style change is a
+ * Plotly redraw, so a kept element of the same style looks as Plotly would draw it).
  */
-function resized<E extends Element>(have: NodeListOf<E>, n: number, writes: Write[]): E[] | null {
+const kept = new WeakMap<HTMLElement, Map<string, Element>>();
+
+interface Templates {
+  get(): Element | undefined;
+  set(el: Element): void;
+}
+
+function templates(gd: HTMLElement, i: number, t: Trace, kind: "line" | "point"): Templates {
+  let m = kept.get(gd);
+  if (m === undefined) { m = new Map(); kept.set(gd, m); }
+  const map = m;
+  const key = `${i}|${kind}|${JSON.stringify([t.mode, t.line, t.marker, t.cliponaxis, t.yaxis])}`;
+  return { get: () => map.get(key), set: (el) => { map.set(key, el); } };
+}
+
+/**
+ * n elements like the ones in `have`: the existing ones first, then clones of the last
+ * one (Plotly styles them inline, so a clone looks the same), or of the kept one when
+ * none is drawn, appended to `parent`; surplus ones are removed when the writes run.
+ * Null when there is nothing to clone.
+ */
+function resized<E extends Element>(have: NodeListOf<E>, n: number, writes: Write[], parent: Element | null, keep: Templates): E[] | null {
   const els = [...have];
   const last = els.at(-1);
-  if (n > els.length && last === undefined) return null;
+  if (last !== undefined) keep.set(last);
+  const model = (last ?? keep.get()) as E | undefined;
+  if (n > els.length && (model === undefined || parent === null)) return null;
   for (let k = els.length; k < n; k++) {
-    const c = last?.cloneNode(true) as E;
+    const c = model?.cloneNode(true) as E;
     els.push(c);
-    writes.push(() => last?.parentNode?.appendChild(c));
+    writes.push(() => parent?.appendChild(c));
   }
   for (const extra of els.splice(n)) writes.push(() => extra.remove());
   return els;
 }
 
 /** The writes that redraw trace t in group g, or null where the DOM does not match t's shape. */
-function traceWrites(t: Trace, g: TraceGroup, xa: AxisLike, ya: AxisLike, hide: boolean): Write[] | null {
+function traceWrites(t: Trace, g: TraceGroup, xa: AxisLike, ya: AxisLike, hide: boolean, keep: (kind: "line" | "point") => Templates): Write[] | null {
   if (t.line?.shape !== undefined && t.line.shape !== "linear") return null;
   const writes: Write[] = [];
   if (t.mode !== "markers") {
     const segs = segments(t, xa, ya);
     if (segs === null) return null;
-    const paths = resized(g.querySelectorAll<SVGPathElement>(":scope > g.lines > path.js-line"), segs.length, writes);
+    const have = g.querySelectorAll<SVGPathElement>(":scope > g.lines > path.js-line");
+    const paths = resized(have, segs.length, writes, g.querySelector(":scope > g.lines"), keep("line"));
     if (paths === null) return null;
+    // Plotly clips a line with its trace's clip (the one on its fills group), if any;
+    // set on the new (still detached) clones only.
+    const clip = g.querySelector(":scope > g.fills")?.getAttribute("clip-path") ?? null;
+    for (const p of paths.slice(have.length)) {
+      if (clip === null) p.removeAttribute("clip-path"); else p.setAttribute("clip-path", clip);
+    }
     segs.forEach((s, k) => { const p = paths[k]; const d = `M${s.join("L")}`; writes.push(() => p?.setAttribute("d", d)); });
   }
   if (t.mode !== "lines") {
     const data = t.x.flatMap((x, i) => { const y = t.y[i]; return finite(x) && finite(y) ? [[x, y] as const] : []; });
-    const points = resized(g.querySelectorAll<SVGPathElement>(":scope > g.points > path.point"), data.length, writes);
+    const points = resized(g.querySelectorAll<SVGPathElement>(":scope > g.points > path.point"), data.length, writes, g.querySelector(":scope > g.points"), keep("point"));
     if (points === null) return null;
     data.forEach(([x, y], k) => {
       const p = points[k];
@@ -169,7 +200,7 @@ export function patchTraces(gd: HTMLElement, shown: Figure, next: Figure): boole
     const g = groups.get(i);
     const ya = axisOf(root, t.yaxis === "y2" ? "yaxis2" : "yaxis");
     if (g === undefined || ya === null) return false;
-    const w = traceWrites(t, g, xa, ya, hidesOutside(root, xa, ya));
+    const w = traceWrites(t, g, xa, ya, hidesOutside(root, xa, ya), (kind) => templates(gd, i, t, kind));
     if (w === null) return false;
     writes.push(...w);
   }

@@ -186,6 +186,39 @@ describe.skipIf(CHROMIUM === null)(`chart panel (${CHROMIUM === null ? SKIP_REAS
     await page.close();
   });
 
+  test("while the user is zoomed in, an edit is patched in the zoom's mapping, and hides the marker outside it as Plotly does", async () => {
+    const { page, errors } = await open();
+    const svgOf = (d: ChartDom) => ({ lines: d.lines, points: d.points, hidden: d.hidden });
+    await page.locator('[data-figure="3"]').scrollIntoViewIfNeeded();
+    await page.waitForTimeout(300);
+    const t0 = await page.evaluate(() => performance.now());
+    await editInPage(page, "3", "m", "2.5");
+    await drawnSince(page, "3", t0);
+    // Zoom as a user does: a box around the design marker.
+    const traces = (await plotted(page, "3")) ?? [];
+    const index = traces.findIndex((t) => t.name === "Current design");
+    const dot = await page.locator('[data-figure="3"] .scatterlayer .trace').nth(index).locator("path.point").first().boundingBox();
+    if (dot === null) throw new Error("no design marker");
+    const [cx, cy] = [dot.x + dot.width / 2, dot.y + dot.height / 2];
+    await page.mouse.move(cx - 40, cy - 30);
+    await page.mouse.down();
+    await page.mouse.move(cx + 40, cy + 30, { steps: 8 });
+    await page.mouse.up();
+    await page.waitForTimeout(400);
+    // m = 4 moves the marker far up (Q ∝ m²), out of the zoomed view: Plotly hides it there.
+    const { before, after } = await editInPage(page, "3", "m", "4");
+    expect(before.hidden, "the marker is in the zoomed view").not.toContain("none");
+    expect(after.hidden, "and leaves it").toContain("none");
+    expect(svgOf(after), "redrawn").not.toEqual(svgOf(before));
+    expect(after.data, "patched: Plotly not called yet").toEqual(before.data);
+    await page.waitForTimeout(400);
+    const now = await editInPage(page, "3", null, "");
+    expect(now.before.data, "Plotly caught up").not.toEqual(before.data);
+    expect(svgOf(now.before), "patch = Plotly, zoomed").toEqual(svgOf(after));
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
   test("after a zoom reset (autorange) an edit is drawn by Plotly, not patched (the range follows the data)", async () => {
     const { page, errors } = await open();
     await page.locator('[data-figure="3"]').scrollIntoViewIfNeeded();

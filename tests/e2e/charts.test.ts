@@ -6,7 +6,7 @@ import { afterAll, beforeAll, describe, expect, test } from "vitest";
 import { computeDesign, DEFAULTS } from "../../src/index.ts";
 import { FIGURES } from "../../src/charts/registry.ts";
 import { ARTIFACTS, BASE_URL, CHROMIUM, SKIP_REASON, launch, watchErrors } from "./support.ts";
-import { drawnSince, editInPage, markerOf, plotted, recordDraws, scrollThroughCharts, settledBox, type ChartDom } from "./chartsSupport.ts";
+import { drawnSince, editInPage, markerOf, patchAgainstPlotly, plotted, recordDraws, scrollThroughCharts, settledBox, type ChartDom } from "./chartsSupport.ts";
 
 const IDS = FIGURES.map((f) => f.id);
 const expectedTraces = Object.fromEntries(FIGURES.map((f) => [f.id, f.build(DEFAULTS, computeDesign(DEFAULTS)).data.length]));
@@ -141,47 +141,41 @@ describe.skipIf(CHROMIUM === null)(`chart panel (${CHROMIUM === null ? SKIP_REAS
       fc.record({ field: fc.constant("x1"), value: fc.integer({ min: -40, max: 60 }).map((v) => String(v / 100)) }),
       fc.record({ field: fc.constant("z1"), value: fc.integer({ min: 9, max: 30 }).map(String) }),
     );
-    // The SVG a test compares, as one string (line paths, marker positions, visibility, and the
-    // inline style, clip and class of each element, which a clone from a kept element must match).
-    await page.evaluate(() => {
-      (window as unknown as { chartSvg: (root: Element) => string }).chartSvg = (root) => ["d", "transform", "display", "style", "clip-path", "class"].map((a) =>
-        [...root.querySelectorAll(".scatterlayer path.js-line, .scatterlayer path.point")].map((el) => el.getAttribute(a)).join("|")).join("#");
-    });
     let patched = 0;
     await fc.assert(fc.asyncProperty(fc.array(edit, { minLength: 2, maxLength: 4 }), async (edits) => {
       for (const e of edits) {
-        // A frame or two after the last edit, so that this one is drawn in its input task.
-        await page.waitForTimeout(40);
-        // In one page task: the edit (patched at once), each chart's SVG and Plotly data, then
-        // pointer entry (which makes Plotly redraw a patched chart from the new data)...
-        const out = await page.evaluate(({ field, value }) => {
-          const input = document.querySelector(`input[name=${field}]`) as HTMLInputElement;
-          input.value = value;
-          input.dispatchEvent(new Event("input", { bubbles: true }));
-          const at = performance.now();
-          return ["7", "8", "9", "10"].map((id) => {
-            const root = document.querySelector(`[data-figure="${id}"] .js-plotly-plot`) as HTMLElement & { data: unknown[] };
-            const data = JSON.stringify(root.data);
-            const shown = (window as unknown as { chartSvg: (r: Element) => string }).chartSvg(root);
-            root.dispatchEvent(new PointerEvent("pointerenter"));
-            return { id, at, wasPatch: JSON.stringify(root.data) !== data, shown };
-          });
-        }, e);
-        // ... and, in the next task (Plotly may finish its redraw in a microtask), what Plotly drew,
-        // unless the loop drew the chart again in between (the axes refit 700 ms after the last edit).
-        const drawn = await page.evaluate((at) => ["7", "8", "9", "10"].map((id) => {
-          const w = window as unknown as { chartSvg: (r: Element) => string; __draws: [string, number][] };
-          const redrawn = w.__draws.some(([f, t]) => f === id && t > at);
-          return redrawn ? null : w.chartSvg(document.querySelector(`[data-figure="${id}"] .js-plotly-plot`) as Element);
-        }), out[0]?.at ?? 0);
-        for (const [k, c] of out.entries()) {
-          if (!c.wasPatch || drawn[k] === null) continue;
+        for (const c of await patchAgainstPlotly(page, ["7", "8", "9", "10"], e.field, e.value)) {
+          if (c.drawn === null) continue;
           patched++;
-          expect(c.shown, `Fig. ${c.id} after ${e.field} = ${e.value}`).toBe(drawn[k]);
+          expect(c.shown, `Fig. ${c.id} after ${e.field} = ${e.value}`).toBe(c.drawn);
         }
       }
-    }), { numRuns: 8, seed: 4242 });
+    }), { numRuns: 12, seed: 1 });
     expect(patched, "some edits were patches").toBeGreaterThan(5);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  test("a patch that draws a trace from a kept element after the colour scheme changed twice has the scheme's colours", async () => {
+    // Found in review: the kept element was Plotly's own, which Plotly restyles in place.
+    const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, colorScheme: "light" });
+    const errors = watchErrors(page);
+    await recordDraws(page);
+    await page.goto(BASE_URL);
+    await page.waitForSelector("#charts[data-charts=ready]");
+    await page.locator('[data-figure="3"]').scrollIntoViewIfNeeded();
+    await page.waitForTimeout(1000);
+    // Fig. 3 has gaps at x1 = −0.2 and −0.3 (the second is patched and keeps a gap marker),
+    // none at the paper's −0.08, and gaps again at −0.2: drawn from the kept marker.
+    const steps = [["light", "-0.2"], ["light", "-0.3"], ["dark", "-0.31"], ["dark", "-0.08"], ["light", "-0.2"]] as const;
+    let last: Awaited<ReturnType<typeof patchAgainstPlotly>> = [];
+    for (const [scheme, x1] of steps) {
+      await page.emulateMedia({ colorScheme: scheme });
+      await page.waitForTimeout(1200);
+      last = await patchAgainstPlotly(page, ["3"], "x1", x1);
+    }
+    expect(last[0]?.drawn, "patched, and not redrawn in between").not.toBeNull();
+    expect(last[0]?.shown).toBe(last[0]?.drawn);
     expect(errors).toEqual([]);
     await page.close();
   });

@@ -95,3 +95,46 @@ export async function recordDraws(page: Page): Promise<void> {
 export async function drawnSince(page: Page, figure: string, since: number): Promise<void> {
   await page.waitForFunction(([f, t]) => (window as unknown as { __draws: [string, number][] }).__draws.some(([id, at]) => id === f && at > t), [figure, since] as const);
 }
+
+/** A patched chart's SVG on screen, and Plotly's own redraw of the same data (null: not comparable). */
+export interface PatchCheck {
+  readonly id: string;
+  readonly shown: string;
+  readonly drawn: string | null;
+}
+
+/**
+ * Edits `field` a frame or two after the last edit (so the edit is drawn in its input
+ * task), then for each chart: its SVG as one string (line paths, marker positions,
+ * visibility, and each element's inline style, clip and class, which a clone must match)
+ * and, after pointer entry made Plotly redraw a patched chart from the new data, Plotly's
+ * own SVG. `drawn` is null where the chart was not patched, or where the render loop drew
+ * it again in between (the axes refit 700 ms after the last edit).
+ */
+export async function patchAgainstPlotly(page: Page, figures: readonly string[], field: string, value: string): Promise<PatchCheck[]> {
+  await page.waitForTimeout(40);
+  // In one page task: the edit (patched at once), each chart's SVG and Plotly data, then pointer entry...
+  const out = await page.evaluate(([figs, name, v]) => {
+    const w = window as unknown as { chartSvg: (root: Element) => string };
+    w.chartSvg = (root) => ["d", "transform", "display", "style", "clip-path", "class"].map((a) =>
+      [...root.querySelectorAll(".scatterlayer path.js-line, .scatterlayer path.point")].map((el) => el.getAttribute(a)).join("|")).join("#");
+    const input = document.querySelector(`input[name=${name}]`) as HTMLInputElement;
+    input.value = v;
+    input.dispatchEvent(new Event("input", { bubbles: true }));
+    const at = performance.now();
+    return figs.map((id) => {
+      const root = document.querySelector(`[data-figure="${id}"] .js-plotly-plot`) as HTMLElement & { data: unknown[] };
+      const data = JSON.stringify(root.data);
+      const shown = w.chartSvg(root);
+      root.dispatchEvent(new PointerEvent("pointerenter"));
+      return { id, at, wasPatch: JSON.stringify(root.data) !== data, shown };
+    });
+  }, [figures, field, value] as const);
+  // ... and, in the next task (Plotly may finish its redraw in a microtask), what Plotly drew.
+  const drawn = await page.evaluate(([figs, at]) => figs.map((id) => {
+    const w = window as unknown as { chartSvg: (r: Element) => string; __draws: [string, number][] };
+    const redrawn = w.__draws.some(([f, t]) => f === id && t > at);
+    return redrawn ? null : w.chartSvg(document.querySelector(`[data-figure="${id}"] .js-plotly-plot`) as Element);
+  }), [figures, out[0]?.at ?? 0] as const);
+  return out.map((c, k) => ({ id: c.id, shown: c.shown, drawn: c.wasPatch ? drawn[k] ?? null : null }));
+}

@@ -1,4 +1,5 @@
 import type { Figure, Num, Trace } from "../../charts/types.ts";
+import { clipRun, type Pt } from "./lineClip.ts";
 
 /**
  * The fast path of a data-only edit: the new x, y written straight into the SVG that
@@ -9,9 +10,9 @@ import type { Figure, Num, Trace } from "../../charts/types.ts";
  * chart); Plotly's own state (hover) is brought up to date later, in idle time, by a
  * real Plotly.react (see painter.ts). A gap that opens or closes adds or removes line
  * segments and markers (clones of the ones drawn). What the fast path does not cover
- * (a step line, a trace with nothing drawn to clone, a line Plotly would clip far off
- * the plot, a missing node) makes it decline before it writes, and the caller falls
- * back to Plotly.react.
+ * (a step line, a trace with nothing drawn to clone, a missing node) makes it decline
+ * before it writes, and the caller falls back to Plotly.react. Lines far off the plot
+ * are cut as Plotly cuts them (lineClip.ts).
  */
 
 /** The parts of a Plotly axis the patch reads (Plotly internals, stable since v1). */
@@ -24,13 +25,6 @@ interface AxisLike {
   /** Length of the axis on screen, px. */
   _length: number;
 }
-
-/**
- * Plotly clips a line to a box this many plot sizes beyond the plot area (its
- * scatter constant maxScreensAway); a patch declines a line that reaches beyond it.
- */
-const MAX_SCREENS_AWAY = 20;
-const inReach = (px: number, len: number) => px >= -len * MAX_SCREENS_AWAY && px <= len * (1 + MAX_SCREENS_AWAY);
 
 interface TraceGroup extends SVGGElement {
   __data__?: readonly [{ trace?: { index?: number } }];
@@ -74,33 +68,32 @@ function traceGroups(gd: HTMLElement): Map<number, TraceGroup> {
 const finite = (v: Num | undefined): v is number => typeof v === "number" && Number.isFinite(v);
 
 /**
- * Pixel points of the trace, split into runs at gaps (connectgaps: false), like Plotly's
- * linePoints; null when a point lies beyond Plotly's clip box (it would cut the line there).
+ * Pixel points of the trace, split into runs at gaps (connectgaps: false), and cut far
+ * off the plot, like Plotly's linePoints; null where that cut fails (see clipRun).
  */
-function segments(t: Trace, xa: AxisLike, ya: AxisLike): [number, number][][] | null {
-  const out: [number, number][][] = [];
-  let run: [number, number][] | null = null;
+function segments(t: Trace, xa: AxisLike, ya: AxisLike): (readonly Pt[])[] | null {
+  const out: Pt[][] = [];
+  let run: Pt[] | null = null;
   const n = Math.min(t.x.length, t.y.length);
   for (let i = 0; i < n; i++) {
     const x = t.x[i];
     const y = t.y[i];
     if (!finite(x) || !finite(y)) { run = null; continue; }
-    const px = xa.c2p(x);
-    const py = ya.c2p(y);
-    if (!inReach(px, xa._length) || !inReach(py, ya._length)) return null;
     if (run === null) { run = []; out.push(run); }
-    run.push([px, py]);
+    run.push([xa.c2p(x), ya.c2p(y)]);
   }
-  return out;
+  const clipped = out.map((r) => clipRun(r, xa._length, ya._length));
+  return clipped.every((r) => r !== null) ? clipped as (readonly Pt[])[] : null;
 }
 
 const within = (v: number, r: readonly [number, number]) => v >= Math.min(r[0], r[1]) && v <= Math.max(r[0], r[1]);
 
 /**
- * Elements Plotly drew for a trace, kept to clone when a trace that now has none (all
- * gaps) gets points again: by chart, trace index, kind and the trace's style (Plotly
- * styles its elements inline from the trace's attributes, and a style change is a
- * Plotly redraw, so a kept element of the same style looks as Plotly would draw it).
+ * Copies of elements Plotly drew for a trace, kept to clone when a trace that now has
+ * none (all gaps) gets points again: by chart, trace index, kind and the trace's style
+ * (Plotly styles its elements inline from the trace's attributes, so a copy taken under
+ * the same style looks as Plotly would draw it). Copies, not the live elements: Plotly
+ * restyles its elements in place when the style changes (e.g. the colour scheme).
  */
 const kept = new WeakMap<HTMLElement, Map<string, Element>>();
 
@@ -114,7 +107,7 @@ function templates(gd: HTMLElement, i: number, t: Trace, kind: "line" | "point")
   if (m === undefined) { m = new Map(); kept.set(gd, m); }
   const map = m;
   const key = `${i}|${kind}|${JSON.stringify([t.mode, t.line, t.marker, t.cliponaxis, t.yaxis])}`;
-  return { get: () => map.get(key), set: (el) => { map.set(key, el); } };
+  return { get: () => map.get(key), set: (el) => { if (!map.has(key)) map.set(key, el.cloneNode(true) as Element); } };
 }
 
 /**
@@ -148,12 +141,6 @@ function traceWrites(t: Trace, g: TraceGroup, xa: AxisLike, ya: AxisLike, hide: 
     const have = g.querySelectorAll<SVGPathElement>(":scope > g.lines > path.js-line");
     const paths = resized(have, segs.length, writes, g.querySelector(":scope > g.lines"), keep("line"));
     if (paths === null) return null;
-    // Plotly clips a line with its trace's clip (the one on its fills group), if any;
-    // set on the new (still detached) clones only.
-    const clip = g.querySelector(":scope > g.fills")?.getAttribute("clip-path") ?? null;
-    for (const p of paths.slice(have.length)) {
-      if (clip === null) p.removeAttribute("clip-path"); else p.setAttribute("clip-path", clip);
-    }
     segs.forEach((s, k) => { const p = paths[k]; const d = `M${s.join("L")}`; writes.push(() => p?.setAttribute("d", d)); });
   }
   if (t.mode !== "lines") {

@@ -9,10 +9,11 @@ import { clipRun, type Pt } from "./lineClip.ts";
  * Plotly's per-call work (supplyDefaults of the whole figure, calc, diff: ≈ 4 ms a
  * chart); Plotly's own state (hover) is brought up to date later, in idle time, by a
  * real Plotly.react (see painter.ts). A gap that opens or closes adds or removes line
- * segments and markers (clones of the ones drawn). What the fast path does not cover
- * (a step line, a trace with nothing drawn to clone, a missing node) makes it decline
- * before it writes, and the caller falls back to Plotly.react. Lines far off the plot
- * are cut as Plotly cuts them (lineClip.ts).
+ * segments and markers (clones of the ones drawn, or of a copy kept from an earlier
+ * drawing when none is drawn now). Lines far off the plot are cut as Plotly cuts them
+ * (lineClip.ts). What the fast path does not cover (a step line, a trace that empties or
+ * fills, a trace never drawn in its style, a missing node) makes it decline before it
+ * writes, and the caller falls back to Plotly.react.
  */
 
 /** The parts of a Plotly axis the patch reads (Plotly internals, stable since v1). */

@@ -11,21 +11,30 @@ import type { FigureSpec, Trace } from "./types.ts";
 const title = "Fig. 10 · Root sliding of pinion ϑA1 and wheel ϑB2 against z₁ (z₂ fixed)";
 const caption = "[P] Figure 10: Dependency of specific slides on the sprocket cogs";
 
-/** Where two curves cross between neighbouring defined samples (linear interpolation). */
+/**
+ * Where two curves meet: a sample where both are defined and equal (a touch, counted
+ * once, at its own sample, also right after a gap), and a strict change of sign of
+ * a − b between neighbouring defined samples (linear interpolation). In x order.
+ */
 export function crossings(a: readonly Sample[], b: readonly Sample[]): { x: number; y: number }[] {
   const out: { x: number; y: number }[] = [];
-  for (let i = 1; i < a.length; i++) {
-    const [a0, a1, b0, b1] = [a[i - 1]?.y, a[i]?.y, b[i - 1]?.y, b[i]?.y];
-    const x0 = a[i - 1]?.x;
+  const diff = (i: number): number | null => {
+    const [ai, bi] = [a[i]?.y, b[i]?.y];
+    return ai == null || bi == null ? null : ai - bi;
+  };
+  for (let i = 0; i < a.length; i++) {
+    const d1 = diff(i);
     const x1 = a[i]?.x;
-    if (a0 == null || a1 == null || b0 == null || b1 == null || x0 === undefined || x1 === undefined) continue;
-    const d0 = a0 - b0;
-    const d1 = a1 - b1;
-    // An exact touch counts once, at its own sample (the first sample has no predecessor pair).
-    if (d0 === 0 && i === 1) out.push({ x: x0, y: a0 });
-    if (d0 === 0 || d0 * d1 >= 0) { if (d1 === 0) out.push({ x: x1, y: a1 }); continue; }
-    const t = d0 / (d0 - d1);
-    out.push({ x: x0 + t * (x1 - x0), y: a0 + t * (a1 - a0) });
+    const a1 = a[i]?.y;
+    if (d1 === null || x1 === undefined || a1 == null) continue;
+    const d0 = i > 0 ? diff(i - 1) : null;
+    const x0 = a[i - 1]?.x;
+    const a0 = a[i - 1]?.y;
+    if (d0 !== null && x0 !== undefined && a0 != null && d0 * d1 < 0) {
+      const t = d0 / (d0 - d1);
+      out.push({ x: x0 + t * (x1 - x0), y: a0 + t * (a1 - a0) });
+    }
+    if (d1 === 0) out.push({ x: x1, y: a1 });
   }
   return out;
 }

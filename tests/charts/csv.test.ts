@@ -1,3 +1,4 @@
+import fc from "fast-check";
 import { describe, expect, test } from "vitest";
 import { computeDesign } from "../../src/index.ts";
 import { figureCsv } from "../../src/charts/csv.ts";
@@ -44,5 +45,35 @@ describe("crossings()", () => {
     const a = [{ x: 1, y: 1, reason: null }, { x: 2, y: 3, reason: null }, { x: 3, y: 2, reason: null }, { x: 4, y: 0, reason: null }];
     const b = [{ x: 1, y: 1, reason: null }, { x: 2, y: 2, reason: null }, { x: 3, y: 2, reason: null }, { x: 4, y: 1, reason: null }];
     expect(crossings(a, b)).toEqual([{ x: 1, y: 1 }, { x: 3, y: 2 }]);
+  });
+
+  test("crossings() finds a touch on the first sample after a gap (paper N: ϑA1 = ϑB2 at z₁ = 13)", () => {
+    // Found in review: the values of [P] design N's Fig. 10 around z₁ = 13 (ϑA1 is a gap at 12).
+    const a = [{ x: 12, y: null, reason: "g" }, { x: 13, y: -45, reason: null }, { x: 14, y: -16, reason: null }];
+    const b = [{ x: 12, y: -34, reason: null }, { x: 13, y: -45, reason: null }, { x: 14, y: -65, reason: null }];
+    expect(crossings(a, b)).toEqual([{ x: 13, y: -45 }]);
+  });
+
+  test("property: crossings() lie between neighbouring samples where a − b changes sign or is 0, one per change", () => {
+    const y = fc.option(fc.integer({ min: -3, max: 3 }), { nil: null, freq: 4 });
+    fc.assert(fc.property(fc.array(fc.tuple(y, y), { minLength: 1, maxLength: 12 }), (pairs) => {
+      const a = pairs.map(([ya], i) => ({ x: i, y: ya, reason: null }));
+      const b = pairs.map(([, yb], i) => ({ x: i, y: yb, reason: null }));
+      const d = pairs.map(([ya, yb]) => (ya === null || yb === null ? null : ya - yb));
+      // Expected count, by another route: touches, plus strict sign changes between defined neighbours.
+      let n = 0;
+      d.forEach((v, i) => {
+        const u = d[i - 1];
+        if (v === 0) n++;
+        if (v !== null && u !== null && u !== undefined && u * v < 0) n++;
+      });
+      const found = crossings(a, b);
+      expect(found).toHaveLength(n);
+      for (const c of found) {
+        const i = Math.ceil(c.x);
+        expect(d[i] === 0 || (d[i - 1] ?? 0) * (d[i] ?? 0) < 0, `x = ${c.x}`).toBe(true);
+      }
+      for (let k = 1; k < found.length; k++) expect((found[k]?.x ?? 0) > (found[k - 1]?.x ?? 0)).toBe(true);
+    }), { numRuns: 300, seed: 5 });
   });
 });

@@ -13,14 +13,19 @@ function gearFailure(g: GearResult, k: 1 | 2): string | null {
 
 /**
  * Why the geometry of a swept point fails, or null when it is buildable.
- * @param allowLowContact when true, εα < 1 is not a failure (Figure 7 plots εα itself
- *   against the line εα = 1, so a value below 1 is the information, not a gap).
+ * @param allowLowContact when true, 0 < εα < 1 is not a failure (Figure 7 plots εα
+ *   itself against the line εα = 1, so a value below 1 is the information, not a gap);
+ *   εα ≤ 0 always is: the tip circles then do not reach each other on the line of
+ *   action, and there is no contact at all.
  */
 export function geometryFailure(core: DesignCore, allowLowContact = false): string | null {
   if (core.alphaW === null) return `αw not solvable: inv αw = ${fmt(core.invAlphaW)} ≤ 0`;
   const g = gearFailure(core.gear1, 1) ?? gearFailure(core.gear2, 2);
   if (g !== null) return g;
   if (core.epsAlpha === null) return "εα not computable";
+  if (core.epsAlpha <= 0) {
+    return `εα = ${fmt(core.epsAlpha)} ≤ 0: the tip circles do not overlap on the line of action (no contact)`;
+  }
   if (!allowLowContact && core.epsAlpha < EPS_ALPHA_MIN) {
     return `εα = ${fmt(core.epsAlpha)} < 1: meshing not continuous`;
   }

@@ -4,7 +4,7 @@ import { describe, expect, test } from "vitest";
 import { computeDesign, type Params } from "../../src/index.ts";
 import { FIGURES } from "../../src/charts/registry.ts";
 import type { Figure, FigureKey, Trace } from "../../src/charts/types.ts";
-import { pumpParams, validParams } from "./support.ts";
+import { preset, pumpParams, validParams } from "./support.ts";
 
 const RUNS = { numRuns: 60 };
 const NV: readonly FigureKey[] = ["3", "4", "5", "6", "7"];
@@ -91,6 +91,23 @@ describe("figure properties over valid designs", () => {
         expect(legend(fig), `figure ${id}`).toEqual(seen);
       }
     }), RUNS);
+  });
+
+  test("Figure 7 draws εα below 1 but never εα ≤ 0 (no contact at all: a gap with its reason)", () => {
+    fc.assert(fc.property(fc.oneof(pumpParams, validParams), (p) => {
+      const fig = build("7", p);
+      for (const t of [...role(fig, "N"), ...role(fig, "V"), ...role(fig, "marker")]) {
+        for (const y of t.y) if (y !== null) expect(y, `figure 7, ${t.name}`).toBeGreaterThan(0);
+      }
+    }), { numRuns: 200, seed: 3 });
+    // Found in review (εα = −0.218 by an independent computation): the tips never meet.
+    const p = { ...preset("paperV"), z1: 6, z2: 32, x1: 1.1, x2: -0.73, alpha: 10.5, haStar: 0.55 };
+    const r = computeDesign(p);
+    expect(r.epsAlpha ?? NaN).toBeLessThan(0);
+    const [marker] = role(build("7", p), "marker");
+    expect(marker?.y).toEqual([null]);
+    const gaps = role(build("7", p), "gap")[0];
+    expect(gaps?.text?.join(" ")).toMatch(/no contact/);
   });
 
   test("N and V coincide when x1 = x2 = 0 (Figures 3–7)", () => {

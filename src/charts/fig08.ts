@@ -1,7 +1,7 @@
 import { degToRad } from "../gear/angles.ts";
 import { zMinCutter, zMinPractical, zMinRack } from "../gear/undercut.ts";
 import type { Params } from "../model/params.ts";
-import { ALPHA, Z_MIN } from "./axes.ts";
+import { ALPHA, Z1, Z_MIN } from "./axes.ts";
 import { sweepGrid } from "./grid.ts";
 import { figureLayout, fitAxes } from "./layout.ts";
 import { DEFAULT_RANGES, rangeSpec } from "./ranges.ts";
@@ -38,7 +38,8 @@ export const fig08: FigureSpec = {
     return fitAxes([
       ...curves.map((c) => curveTrace(c, ALPHA)),
       // The value is in the caption, not the name (a changing name redraws the whole chart).
-      levelTrace("design z₁", "limit", ALPHA, Z_MIN, x0, x1, p.z1),
+      // Plotted on the z_min axis; its hover reads z₁, which it is.
+      levelTrace("design z₁", "limit", ALPHA, Z1, x0, x1, p.z1),
       markerTrace(marks, ALPHA, Z_MIN),
     ], figureLayout({ title, caption: `${caption}; design z₁ = ${p.z1}`, x: ALPHA, y: Z_MIN, uirevision: `8:${range.from}~${range.to}` }));
   },

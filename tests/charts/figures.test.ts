@@ -39,4 +39,18 @@ describe("FIGURES", () => {
       for (const t of fig.data) { expect(t.name.length).toBeGreaterThan(0); expect(t.connectgaps).toBe(false); }
     }
   });
+
+  test("Fig. 10 marks paper N's equal root slides at z₁ = 13 (a touch right after a gap) and says so", () => {
+    const p = preset("paperN");
+    const fig = FIGURES[7]?.build(p, computeDesign(p));
+    const cross = fig?.data.find((t) => t.meta.role === "crossing");
+    expect(cross?.x).toEqual([13]);
+    expect(fig?.layout.annotations[0]?.text).toBe("ϑA1 = ϑB2 at z₁ ≈ 13");
+  });
+
+  test("Fig. 8's design line reads z₁ in its hover, not z_min", () => {
+    const p = preset("paperV");
+    const line = FIGURES[5]?.build(p, computeDesign(p)).data.find((t) => t.name === "design z₁");
+    expect(line?.hovertemplate).toMatch(/^α = .*<br>z₁ = /);
+  });
 });

@@ -1,5 +1,9 @@
+import fc from "fast-check";
 import { describe, expect, test } from "vitest";
+import { computeDesign } from "../../src/index.ts";
 import { DEFAULT_RANGES, RANGES, validateRange } from "../../src/charts/ranges.ts";
+import { FIGURES } from "../../src/charts/registry.ts";
+import { preset } from "./support.ts";
 
 describe("validateRange()", () => {
   test("validateRange() accepts every default range", () => {
@@ -17,5 +21,42 @@ describe("validateRange()", () => {
     expect(validateRange("6", 3000, 3000)).toEqual({ from: null, to: "to must be greater than from (3000)" });
     expect(validateRange("11", 10.5, 40).from).toMatch(/integer/);
     expect(validateRange("5", Number.NaN, 40).from).toMatch(/must be a number/);
+  });
+});
+
+describe("validateRange() over any typed numbers (property)", () => {
+  // What a number field can hand over: any double, NaN (not a number typed) and ±Infinity.
+  const bound = fc.oneof(fc.double(), fc.integer({ min: -300, max: 30000 }), fc.double({ min: -10, max: 250, noNaN: true }));
+  const figure = fc.constantFrom(...RANGES.map((r) => r.figure));
+
+  test("accepts exactly the ranges inside the limits with from < to, and names the field of every issue", () => {
+    fc.assert(fc.property(figure, bound, bound, (id, from, to) => {
+      const spec = RANGES.find((r) => r.figure === id);
+      if (spec === undefined) throw new Error(id);
+      const ok = (v: number) => Number.isFinite(v) && v >= spec.min && v <= spec.max && (!spec.integer || Number.isInteger(v));
+      const issues = validateRange(id, from, to);
+      expect(issues.from === null && issues.to === null).toBe(ok(from) && ok(to) && from < to);
+      if (issues.from !== null) expect(issues.from).toMatch(/^from must be /);
+      if (issues.to !== null) expect(issues.to).toMatch(/^to must be /);
+      if (!ok(from)) expect(issues.from).not.toBeNull();
+      if (!ok(to)) expect(issues.to).not.toBeNull();
+    }), { numRuns: 2000, seed: 9 });
+  });
+
+  test("every accepted range gives its figure a sweep inside it with no NaN or Infinity", () => {
+    const p = preset("paperV");
+    const r = computeDesign(p);
+    fc.assert(fc.property(figure, bound, bound, (id, a, b) => {
+      const [from, to] = [Math.min(a, b), Math.max(a, b)];
+      const issues = validateRange(id, from, to);
+      if (issues.from !== null || issues.to !== null) return;
+      const fig = FIGURES.find((f) => f.id === id)?.build(p, r, { ...DEFAULT_RANGES, [id]: { from, to } });
+      const curves = (fig?.data ?? []).filter((t) => ["N", "V", "series"].includes(t.meta.role));
+      expect(curves.length).toBeGreaterThan(0);
+      for (const t of curves) {
+        for (const x of t.x) { expect(x).toBeGreaterThanOrEqual(from); expect(x).toBeLessThanOrEqual(to); }
+        for (const y of t.y) expect(y === null || Number.isFinite(y)).toBe(true);
+      }
+    }), { numRuns: 300, seed: 10 });
   });
 });

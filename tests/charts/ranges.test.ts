@@ -46,10 +46,20 @@ describe("validateRange() over any typed numbers (property)", () => {
   test("every accepted range gives its figure a sweep inside it with no NaN or Infinity", () => {
     const p = preset("paperV");
     const r = computeDesign(p);
-    fc.assert(fc.property(figure, bound, bound, (id, a, b) => {
+    // Bounds drawn inside each figure's limits (integers where the input is a tooth number).
+    const ranged = figure.chain((id) => {
+      const spec = RANGES.find((r) => r.figure === id) ?? RANGES[0];
+      if (spec === undefined) throw new Error(id);
+      const v = spec.integer ? fc.integer({ min: spec.min, max: spec.max }) : fc.double({ min: spec.min, max: spec.max, noNaN: true });
+      return fc.tuple(fc.constant(id), v, v);
+    });
+    let accepted = 0;
+    fc.assert(fc.property(ranged, ([id, a, b]) => {
       const [from, to] = [Math.min(a, b), Math.max(a, b)];
       const issues = validateRange(id, from, to);
-      if (issues.from !== null || issues.to !== null) return;
+      if (from === to) { expect(issues.to).not.toBeNull(); return; }
+      expect(issues).toEqual({ from: null, to: null });
+      accepted++;
       const fig = FIGURES.find((f) => f.id === id)?.build(p, r, { ...DEFAULT_RANGES, [id]: { from, to } });
       const curves = (fig?.data ?? []).filter((t) => ["N", "V", "series"].includes(t.meta.role));
       expect(curves.length).toBeGreaterThan(0);
@@ -58,5 +68,6 @@ describe("validateRange() over any typed numbers (property)", () => {
         for (const y of t.y) expect(y === null || Number.isFinite(y)).toBe(true);
       }
     }), { numRuns: 300, seed: 10 });
+    expect(accepted).toBeGreaterThan(250);
   });
 });

@@ -306,6 +306,37 @@ describe.skipIf(CHROMIUM === null)(`chart panel (${CHROMIUM === null ? SKIP_REAS
     await page.close();
   });
 
+  test("after a zoom and a reset to the chart's own axes (double click or the home button), edits refit the axes again", async () => {
+    // Found in exploratory testing: a reset sends ranges, not autorange, and counted as a zoom.
+    const { page, errors } = await open();
+    const yRange = () => page.evaluate(() => {
+      const gd = document.querySelector("[data-figure='3'] .js-plotly-plot") as unknown as { layout: { yaxis: { range: number[] } } };
+      return [...gd.layout.yaxis.range];
+    });
+    await page.locator("[data-figure='3']").scrollIntoViewIfNeeded();
+    for (const reset of ["dblclick", "home"] as const) {
+      const own = await yRange();
+      const b = await settledBox(page, "[data-figure='3'] .nsewdrag");
+      await page.mouse.move(b.x + b.width * 0.3, b.y + b.height * 0.3);
+      await page.mouse.down();
+      await page.mouse.move(b.x + b.width * 0.6, b.y + b.height * 0.6, { steps: 8 });
+      await page.mouse.up();
+      await expect.poll(async () => (await yRange())[1], { timeout: 5000 }).toBeLessThan(own[1] ?? 0);
+      if (reset === "dblclick") await page.mouse.dblclick(b.x + b.width * 0.5, b.y + b.height * 0.5);
+      else await page.locator("[data-figure='3'] .modebar-btn[data-attr='zoom'][data-val='reset']").click();
+      await expect.poll(yRange, { timeout: 5000 }).toEqual(own);
+      await page.mouse.move(2, 2);
+      // Q ∝ n: 4× the speed needs about 4× the axis. Refitted 700 ms after the edit (during a
+      // burst the axis only grows): the range the figure itself fits for that design.
+      const p = { ...DEFAULTS, n: reset === "dblclick" ? 12000 : 3000 };
+      await page.fill("input[name=n]", String(p.n));
+      const fitted = FIGURES[0]?.build(p, computeDesign(p)).layout.yaxis.range;
+      await expect.poll(yRange, { timeout: 5000 }).toEqual(fitted === undefined ? [] : [...fitted]);
+    }
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
   test("axe-core finds no serious or critical violation in the drawn chart panel (light and dark)", async () => {
     const axePath = createRequire(import.meta.url).resolve("axe-core/axe.min.js");
     for (const colorScheme of ["light", "dark"] as const) {

@@ -7,7 +7,7 @@ import type { ChartCard } from "./card.ts";
 import { patchTraces } from "./patch.ts";
 import { plotConfig, toPlotly, type PlotlyApi } from "./plotly.ts";
 import type { DrawResult, LoopSlot, Painter } from "./renderLoop.ts";
-import { stableAxes, type AxesState } from "./stableAxes.ts";
+import { isZoom, stableAxes, type AxesState, type View } from "./stableAxes.ts";
 import { captionOf, themeFigure, type Theme } from "./theme.ts";
 import { applyUpdate, planUpdate } from "./update.ts";
 
@@ -43,8 +43,12 @@ export interface PainterEnv {
 
 export interface ChartPainter extends Painter {
   build(card: ChartCard): Figure;
-  /** Marks the user's zoom (uirevision keeps it; the panel's own ranges stand back). */
-  setZoomed(id: FigureKey, zoomed: boolean): void;
+  /**
+   * The user's view after a zoom, pan or reset ("auto": autorange). A zoom is kept
+   * (uirevision keeps it; the panel's own ranges stand back); a reset to the figure's
+   * own ranges or an autorange lets them refit again.
+   */
+  setView(id: FigureKey, view: View | "auto"): void;
   /** Plotly redrew the chart from the figure it holds; true if that was behind the screen (now the screen is behind). */
   plottedOnScreen(id: FigureKey): boolean;
 }
@@ -78,9 +82,9 @@ class ChartPainterImpl implements ChartPainter {
     return card.spec.build(params, this.design(params), ranges);
   }
 
-  setZoomed(id: FigureKey, zoomed: boolean): void {
+  setView(id: FigureKey, view: View | "auto"): void {
     const s = this.state.get(id);
-    if (s !== undefined) s.axes.zoomed = zoomed;
+    if (s !== undefined) s.axes.zoomed = view !== "auto" && isZoom(view, s.plotted);
   }
 
   plottedOnScreen(id: FigureKey): boolean {

@@ -9,24 +9,32 @@ import { downloadText } from "./download.ts";
 import { createPainter } from "./painter.ts";
 import { loadPlotly, type PlotlyApi } from "./plotly.ts";
 import { createRenderLoop, type LoopSlot } from "./renderLoop.ts";
+import type { View } from "./stableAxes.ts";
 import { readTheme } from "./theme.ts";
 
-type PlotEvents = HTMLElement & { on?: (e: string, cb: (ev: Record<string, unknown>) => void) => void };
+type PlotEvents = HTMLElement & {
+  on?: (e: string, cb: (ev: Record<string, unknown>) => void) => void;
+  /** The layout Plotly holds (a copy of ours), with the user's zoom written in. */
+  layout?: { xaxis?: { range?: unknown }; yaxis?: { range?: unknown } };
+};
+
+const rangeOf = (r: unknown): View["x"] =>
+  Array.isArray(r) && r.length === 2 && r.every((v) => typeof v === "number") ? [r[0] as number, r[1] as number] : null;
 
 /**
- * Listens to the chart gd: zoomed(true) when the user zooms or pans (a Plotly relayout
- * of an axis range), zoomed(false) when they reset it (autorange, e.g. a double click),
- * so that the panel's own stable ranges take over again; redrawn() after any Plotly
- * redraw (e.g. on a window resize or a legend click, drawn from the data Plotly holds).
+ * Listens to the chart gd: view(ranges) when the user zooms, pans or resets the axes
+ * (a Plotly relayout of an axis range; the painter tells a zoom from a reset to the
+ * figure's own ranges), view("auto") on autorange (a double click on reset axes), so
+ * that the panel's own stable ranges take over again; redrawn() after any Plotly redraw
+ * (e.g. on a window resize or a legend click, drawn from the data Plotly holds).
  */
-function listen(gd: HTMLElement, zoomed: (on: boolean) => void, redrawn: () => void): void {
-  const on = (gd as PlotEvents).on;
-  on?.call(gd, "plotly_relayout", (ev) => {
+function listen(gd: PlotEvents, view: (v: View | "auto") => void, redrawn: () => void): void {
+  gd.on?.call(gd, "plotly_relayout", (ev) => {
     const keys = Object.keys(ev);
-    if (keys.some((k) => /^[xy]axis\.autorange/.test(k) && ev[k] === true)) zoomed(false);
-    else if (keys.some((k) => /^[xy]axis\.range/.test(k))) zoomed(true);
+    if (keys.some((k) => /^[xy]axis\.autorange/.test(k) && ev[k] === true)) view("auto");
+    else if (keys.some((k) => /^[xy]axis\.range/.test(k))) view({ x: rangeOf(gd.layout?.xaxis?.range), y: rangeOf(gd.layout?.yaxis?.range) });
   });
-  on?.call(gd, "plotly_afterplot", redrawn);
+  gd.on?.call(gd, "plotly_afterplot", redrawn);
 }
 
 /** No edit for this long ends a burst of edits: the axes then refit to the data, ms. */
@@ -115,7 +123,7 @@ export function mountChartPanel(container: HTMLElement, store: Store): void {
   }, 0);
   const painter = createPainter({
     store, cards, plotly: () => plotly, theme: () => theme, settled: settle.settled, width: plotWidths(cards),
-    onFirstDraw: (card) => listen(card.plot, (zoomed) => painter.setZoomed(card.id, zoomed), redrawnByPlotly(cards.indexOf(card))),
+    onFirstDraw: (card) => listen(card.plot, (v) => painter.setView(card.id, v), redrawnByPlotly(cards.indexOf(card))),
   });
   const loop = createRenderLoop(slots, painter);
   // Hover and the PNG button read Plotly's state: bring a patched chart up to date first.

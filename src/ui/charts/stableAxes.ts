@@ -48,3 +48,24 @@ export function stableAxes(fig: Figure, prev: AxesState | null, settled: boolean
   const stable: Axis = { ...yaxis, range: y, autorange: false };
   return { figure: { data: fig.data, layout: { ...fig.layout, yaxis: stable } }, axes };
 }
+
+/** The ranges a chart's axes show, as Plotly reports them after a zoom, pan or reset. */
+export interface View {
+  readonly x: Range | null;
+  readonly y: Range | null;
+}
+
+const sameRange = (a: Range | null, b: Range | null | undefined): boolean => {
+  if (a === null || b === null || b === undefined) return a === null && (b === null || b === undefined);
+  const tol = 1e-9 * Math.max(Math.abs(b[1] - b[0]), Number.MIN_VALUE);
+  return Math.abs(a[0] - b[0]) <= tol && Math.abs(a[1] - b[1]) <= tol;
+};
+
+/**
+ * Whether the user's view is a zoom: ranges other than the figure's own. Plotly's
+ * reset (a double click, or the modebar's home) puts the figure's own ranges back,
+ * and that is no zoom: the panel's ranges then refit again after edits.
+ */
+export function isZoom(view: View, own: Figure): boolean {
+  return !(sameRange(view.x, own.layout.xaxis.range) && sameRange(view.y, own.layout.yaxis.range));
+}

@@ -106,6 +106,25 @@ const NO_ANIMATION = { duration: 0 } as const;
 type Data = PlotlyTypes.Data[];
 type PLayout = Partial<PlotlyTypes.Layout>;
 
+/**
+ * Makes the figure's own axis ranges the ones Plotly's reset (a double click, the
+ * modebar's home) returns to. Plotly keeps the ranges of its first drawing for that
+ * (`_rangeInitial0/1` of each full-layout axis, internal, stable since v1.x); the
+ * panel's ranges follow the design, so a reset there would show an old design's axes,
+ * and the panel took it for a zoom (its refit then stood back).
+ */
+function resetRangesTo(gd: HTMLElement, fig: Figure): void {
+  type Ax = { _rangeInitial0?: unknown; _rangeInitial1?: unknown };
+  const full = (gd as HTMLElement & { _fullLayout?: Record<string, Ax | undefined> })._fullLayout;
+  for (const key of ["xaxis", "yaxis"] as const) {
+    const r = fig.layout[key].range;
+    const ax = full?.[key];
+    if (r === undefined || ax === undefined) continue;
+    ax._rangeInitial0 = r[0];
+    ax._rangeInitial1 = r[1];
+  }
+}
+
 /** Applies a planned update to the chart `gd`; returns the figure it now shows. */
 export function applyUpdate(
   plotly: PlotlyApi, gd: HTMLElement, prev: Figure | null, u: Update, config: Partial<PlotlyTypes.Config>,
@@ -118,13 +137,16 @@ export function applyUpdate(
   const layout = (f: Figure) => structuredClone(f.layout) as unknown as PLayout;
   switch (u.kind) {
     case "none": return prev ?? u.figure;
-    case "new": void plotly.react(gd, data(u.figure), layout(u.figure), config); return u.figure;
-    case "full": void plotly.react(gd, data(u.figure), layout(u.figure)); return u.figure;
+    case "new": void plotly.react(gd, data(u.figure), layout(u.figure), config); break;
+    case "full": void plotly.react(gd, data(u.figure), layout(u.figure)); break;
     case "data": {
       if (prev === null) throw new Error("a data update needs the figure shown");
       const fig = textInPlace(prev, u.figure);
       void plotly.react(gd, data(fig), { ...layout(fig), transition: NO_ANIMATION } as PLayout);
+      resetRangesTo(gd, fig);
       return fig;
     }
   }
+  resetRangesTo(gd, u.figure);
+  return u.figure;
 }

@@ -4,7 +4,8 @@ import { computeDesign } from "../../../src/model/compute.ts";
 import { DEFAULTS } from "../../../src/model/params.ts";
 import { fig03 } from "../../../src/charts/fig03.ts";
 import { DEFAULT_RANGES } from "../../../src/charts/ranges.ts";
-import { stabilize, stableAxes, type AxesState } from "../../../src/ui/charts/stableAxes.ts";
+import type { Figure } from "../../../src/charts/types.ts";
+import { isZoom, stabilize, stableAxes, type AxesState } from "../../../src/ui/charts/stableAxes.ts";
 
 type R = readonly [number, number];
 const range = fc.tuple(fc.double({ min: -1e3, max: 1e3, noNaN: true }), fc.double({ min: 1e-3, max: 1e3, noNaN: true }))
@@ -58,5 +59,16 @@ describe("ui/charts/stableAxes", () => {
     expect(stableAxes(fig, zoomed, false).axes.y).toEqual([1, 2]);
     const other: AxesState = { ...zoomed, uirevision: `${fig.layout.uirevision}-other` };
     expect(stableAxes(fig, other, false).axes.y).toEqual(fig.layout.yaxis.range);
+  });
+});
+
+describe("isZoom", () => {
+  const own = { data: [], layout: { xaxis: { range: [5.32, 40.68] }, yaxis: { range: [0, 400] } } } as unknown as Figure;
+  test("the figure's own ranges (a reset) are no zoom; any other range on either axis is", () => {
+    expect(isZoom({ x: [5.32, 40.68], y: [0, 400] }, own)).toBe(false);
+    expect(isZoom({ x: [5.32, 40.68 + 1e-12], y: [0, 400] }, own)).toBe(false); // rounding
+    expect(isZoom({ x: [10, 20], y: [0, 400] }, own)).toBe(true);
+    expect(isZoom({ x: [5.32, 40.68], y: [10, 100] }, own)).toBe(true);
+    expect(isZoom({ x: null, y: [0, 400] }, own)).toBe(true);
   });
 });

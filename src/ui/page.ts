@@ -70,18 +70,21 @@ export function mountPage(root: HTMLElement, store: Store, urlIssues: readonly U
   const checksSection = section("checks", "Checks", [checks.element]);
   const stale = createStaleMarker([resultsSection, checksSection]);
   resultsSection.insertBefore(stale.note, inputError);
+  const charts = el("section", { id: "charts", "aria-label": "Charts" });
+  // The chart panel replaces its section's content when it mounts: its note stands above it.
+  const staleCharts = createStaleMarker([charts], "these charts");
+  const markStale = (): void => { const bad = form.invalidKeys(); stale.update(bad); staleCharts.update(bad); };
   const form = createForm(store.get().params, (key, value) => {
     if (value !== null) store.set({ ...store.get(), params: { ...store.get().params, [key]: value } });
-    stale.update(form.invalidKeys());
+    markStale();
   });
   function apply(p: Params): void {
     form.setValues(p);
     store.set({ ...store.get(), params: p });
-    stale.update(form.invalidKeys());
+    markStale();
   }
   const inputs = section("inputs", "Design", [createPresetBar(apply), form.element]);
-  const charts = el("section", { id: "charts", "aria-label": "Charts" });
-  const outputs = el("div", { class: "outputs" }, [resultsSection, checksSection, charts, section("method", "Method", [createMethod()])]);
+  const outputs = el("div", { class: "outputs" }, [resultsSection, checksSection, staleCharts.note, charts, section("method", "Method", [createMethod()])]);
   root.replaceChildren(header(store), createNotice(urlIssues), el("div", { class: "layout" }, [inputs, outputs]));
   renderOnChange(store, results, checks, inputError);
   return { charts };

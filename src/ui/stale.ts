@@ -3,12 +3,13 @@ import type { ParamKey } from "../model/params.ts";
 import { el } from "./dom.ts";
 
 export interface StaleMarker {
-  /** The visible note, placed at the top of the results. */
+  /** The visible note, placed above what it marks. */
   readonly note: HTMLElement;
   update(invalid: readonly ParamKey[]): void;
 }
 
-export function createStaleMarker(sections: readonly HTMLElement[]): StaleMarker {
+/** @param what names the marked output in the note ("these results", "these charts"). */
+export function createStaleMarker(sections: readonly HTMLElement[], what = "these results"): StaleMarker {
   const note = el("p", { class: "stale-note", role: "status" });
   note.hidden = true;
   return {
@@ -19,7 +20,7 @@ export function createStaleMarker(sections: readonly HTMLElement[]): StaleMarker
         else delete s.dataset.stale;
       }
       note.textContent = bad.length === 0 ? ""
-        : `Stale: these results are of the last valid design. Fix the marked field${bad.length === 1 ? "" : "s"}: ${bad.join(", ")}.`;
+        : `Stale: ${what} are of the last valid design. Fix the marked field${bad.length === 1 ? "" : "s"}: ${bad.join(", ")}.`;
       note.hidden = bad.length === 0;
     },
   };

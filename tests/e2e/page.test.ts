@@ -103,13 +103,16 @@ describe.skipIf(CHROMIUM === null)(`calculator page (${CHROMIUM === null ? SKIP_
     await page.close();
   });
 
-  test("type an invalid value: the field message names the limit, the results stay and are marked stale", async () => {
+  test("type an invalid value: the field message names the limit, the results and charts stay and are marked stale", async () => {
     const { page } = await open();
     const before = await shownTexts(page);
     await page.fill("input[name='z1']", "4");
     await expect.poll(() => page.textContent("#err-z1")).toContain("z1 must be an integer from 5 to 200; got 4");
     expect(await page.getAttribute("#results", "data-stale")).toBe("true");
-    expect(await page.locator(".stale-note").textContent()).toMatch(/Stale.*z1/);
+    expect(await page.locator("#results .stale-note").textContent()).toMatch(/Stale: these results .*z1/);
+    // The charts too show the last valid design, and say so above them.
+    expect(await page.getAttribute("#charts", "data-stale")).toBe("true");
+    expect(await page.locator("#charts").evaluate((c) => c.previousElementSibling?.textContent)).toMatch(/Stale: these charts .*z1/);
     expect(await page.inputValue("input[name='z1']")).toBe("4");
     await page.fill("input[name='m']", "");
     await page.locator("input[name='m']").pressSequentially("e");
@@ -121,6 +124,8 @@ describe.skipIf(CHROMIUM === null)(`calculator page (${CHROMIUM === null ? SKIP_
     await page.fill("input[name='m']", "2.5");
     await expectDesignShown(page, { z1: 14 });
     expect(await page.getAttribute("#results", "data-stale")).toBeNull();
+    expect(await page.getAttribute("#charts", "data-stale")).toBeNull();
+    expect(await page.locator("#charts").evaluate((c) => (c.previousElementSibling as HTMLElement | null)?.hidden)).toBe(true);
     await page.close();
   });
 

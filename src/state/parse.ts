@@ -18,7 +18,8 @@ export function parseNumber(text: string): number | undefined {
 
 export function parseParam(spec: ParamSpec, raw: string): Parsed<number> {
   const v = parseNumber(raw);
-  const issue = checkValue(spec, v === undefined ? raw : v);
+  // A decimal too large for a double (1e400) is reported as written, not as Infinity.
+  const issue = checkValue(spec, v === undefined || !Number.isFinite(v) ? raw : v);
   return issue === null ? { ok: true, value: v as number } : { ok: false, message: issue.message };
 }
 

@@ -49,28 +49,48 @@ function numberText(v: number): string {
 const PARAM_BY_URL = new Map(PARAMS.map((s) => [s.urlKey, s]));
 const RANGE_BY_URL = new Map(RANGES.map((s) => [s.urlKey, s]));
 
-/** Parses a query string (with or without "?"); every ignored key yields an issue. */
+/**
+ * Parses a query string (with or without "?"); every value that is not used as given
+ * yields an issue, which says what is used instead: another value of the same key from
+ * the link (the last valid one counts) or the default.
+ */
 export function decode(query: string): Decoded {
   const params: Record<string, number> = { ...DEFAULTS };
   const ranges: Record<string, FigureRanges[keyof FigureRanges]> = { ...DEFAULT_RANGES };
-  const issues: UrlIssue[] = [];
-  const seen = new Set<string>();
-  for (const [key, raw] of new URLSearchParams(query.startsWith("?") ? query.slice(1) : query)) {
-    if (seen.has(key)) issues.push({ key, message: `${describeGiven(key)} appears more than once; the last valid value counts` });
-    seen.add(key);
+  const entries = [...new URLSearchParams(query.startsWith("?") ? query.slice(1) : query)];
+  /** Per key: how often it appears, and the text of its last valid value. */
+  const count = new Map<string, number>();
+  const usedText = new Map<string, string>();
+  const bad: { key: string; message: string }[] = [];
+  for (const [key, raw] of entries) {
+    count.set(key, (count.get(key) ?? 0) + 1);
     const pSpec = PARAM_BY_URL.get(key);
     const rSpec = RANGE_BY_URL.get(key);
     if (pSpec !== undefined) {
       const r = parseParam(pSpec, raw);
-      if (r.ok) params[pSpec.key] = r.value;
-      else issues.push({ key, message: `${r.message}; default used` });
+      if (r.ok) { params[pSpec.key] = r.value; usedText.set(key, numberText(r.value)); } else bad.push({ key, message: r.message });
     } else if (rSpec !== undefined) {
       const r = parseRange(rSpec, raw);
-      if (r.ok) ranges[rSpec.figure] = r.value;
-      else issues.push({ key, message: `${r.message}; default used` });
+      if (r.ok) { ranges[rSpec.figure] = r.value; usedText.set(key, `${numberText(r.value.from)}${RANGE_SEPARATOR}${numberText(r.value.to)}`); } else bad.push({ key, message: r.message });
     } else {
-      issues.push({ key, message: `unknown parameter ${describeGiven(key)} ignored` });
+      bad.push({ key, message: `unknown parameter ${describeGiven(key)} ignored` });
     }
+  }
+  const instead = (key: string): string => {
+    const given = usedText.get(key);
+    if (given !== undefined) return `${key}=${given}, given elsewhere in the link, is used`;
+    const p = PARAM_BY_URL.get(key);
+    const r = RANGE_BY_URL.get(key);
+    const d = p !== undefined ? numberText(p.default) : r !== undefined ? `${numberText(r.from)}${RANGE_SEPARATOR}${numberText(r.to)}` : "";
+    return `the default ${key}=${d} is used`;
+  };
+  const known = (key: string) => PARAM_BY_URL.has(key) || RANGE_BY_URL.has(key);
+  const issues: UrlIssue[] = bad.map(({ key, message }) => ({ key, message: known(key) ? `${message}; ${instead(key)}` : message }));
+  for (const [key, n] of count) {
+    if (n < 2 || !known(key)) continue;
+    const given = usedText.get(key);
+    const which = given === undefined ? `none is valid, so ${instead(key)}` : `the last valid one, ${key}=${given}, is used`;
+    issues.push({ key, message: `${describeGiven(key)} appears ${n} times; ${which}` });
   }
   return { state: { params: params as AppState["params"], ranges: ranges as FigureRanges }, issues };
 }

@@ -1,4 +1,4 @@
-/** The notice naming what a link asked for but was ignored (text only). */
+/** The notice naming what a link asked for but could not be used as given, and what is used instead (text only). */
 import type { UrlIssue } from "../state/url.ts";
 import { el } from "./dom.ts";
 
@@ -11,7 +11,7 @@ export function createNotice(issues: readonly UrlIssue[]): HTMLElement {
   const close = el("button", { type: "button", class: "dismiss" }, ["Dismiss"]);
   close.addEventListener("click", () => { box.hidden = true; });
   box.append(
-    el("p", {}, [`Some parameters of the link were ignored and their defaults used (${issues.map((i) => i.key).join(", ")}):`]),
+    el("p", {}, [`Some parameters of the link could not be used as given (${[...new Set(issues.map((i) => i.key))].join(", ")}):`]),
     el("ul", {}, issues.map((i) => el("li", { "data-key": i.key }, [i.message]))),
     close,
   );

@@ -62,7 +62,8 @@ describe("state/url", () => {
     fc.assert(fc.property(anyQuery, (q) => {
       const d = decode(q);
       expectValid(d.state);
-      for (const i of d.issues) expect(i.message.length).toBeGreaterThan(0);
+      // Each issue ends by saying what happens instead: a value used, or the key ignored.
+      for (const i of d.issues) expect(i.message).toMatch(/(is used|ignored)$/);
     }), { numRuns: 500 });
   });
 
@@ -83,9 +84,23 @@ describe("state/url", () => {
     }
   });
 
-  test("decode() reports a repeated key", () => {
+  test("decode() reports a repeated key, and says which of its values is used", () => {
     const d = decode("z1=14&z1=15");
     expect(d.state.params.z1).toBe(15);
-    expect(d.issues.map((i) => i.key)).toEqual(["z1"]);
+    expect(d.issues).toEqual([{ key: "z1", message: '"z1" appears 2 times; the last valid one, z1=15, is used' }]);
+  });
+
+  test("decode() says what is used instead of a bad value: another value of the key from the link, or the default", () => {
+    // Found in exploratory testing: the notice said "default used" while z1 = 20 from the link was used.
+    const d = decode("z1=20&z1=abc");
+    expect(d.state.params.z1).toBe(20);
+    expect(d.issues.map((i) => i.message)).toEqual([
+      'z1 must be an integer from 5 to 200; got "abc"; z1=20, given elsewhere in the link, is used',
+      '"z1" appears 2 times; the last valid one, z1=20, is used',
+    ]);
+    expect(decode("f3=40~6").issues[0]?.message).toMatch(/; the default f3=6~40 is used$/);
+    expect(decode("z1=abc&z1=").issues.at(-1)?.message).toBe('"z1" appears 2 times; none is valid, so the default z1=13 is used');
+    // A decimal beyond a double is reported as written.
+    expect(decode("m=1e400").issues[0]?.message).toBe('m must be a number from 0.1 mm to 50 mm; got "1e400"; the default m=2.5 is used');
   });
 });

@@ -337,6 +337,60 @@ describe.skipIf(CHROMIUM === null)(`chart panel (${CHROMIUM === null ? SKIP_REAS
     await page.close();
   });
 
+  test("reset after edits while zoomed, autorange then edits, and a reset of a chart that had no data all end on the design's axes", async () => {
+    // Found in review of the reset fix: each of these left the curves off the chart for good.
+    const { page, errors } = await open();
+    const yRange = (id: string) => page.evaluate((f) => {
+      const gd = document.querySelector(`[data-figure='${f}'] .js-plotly-plot`) as unknown as { layout: { yaxis: { range: number[] } } };
+      return [...gd.layout.yaxis.range];
+    }, id);
+    const fitted = (id: string, p: typeof DEFAULTS) => {
+      const r = FIGURES.find((f) => f.id === id)?.build(p, computeDesign(p)).layout.yaxis.range;
+      return r === undefined ? [] : [...r];
+    };
+    const box = (id: string) => settledBox(page, `[data-figure='${id}'] .nsewdrag`);
+    const dblclick = async (id: string) => {
+      const b = await box(id);
+      await page.mouse.dblclick(b.x + b.width * 0.5, b.y + b.height * 0.5);
+      await page.mouse.move(2, 2);
+      await page.waitForTimeout(300);
+    };
+    await page.locator("[data-figure='3']").scrollIntoViewIfNeeded();
+    // (a) Zoom, edit while zoomed, reset: the axes refit to the design as edited.
+    const b = await box("3");
+    await page.mouse.move(b.x + b.width * 0.3, b.y + b.height * 0.3);
+    await page.mouse.down();
+    await page.mouse.move(b.x + b.width * 0.6, b.y + b.height * 0.6, { steps: 8 });
+    await page.mouse.up();
+    await page.mouse.move(2, 2);
+    await page.waitForTimeout(300);
+    await page.fill("input[name=n]", "12000");
+    await page.waitForTimeout(1000);
+    await dblclick("3");
+    await expect.poll(() => yRange("3"), { timeout: 5000 }).toEqual(fitted("3", { ...DEFAULTS, n: 12000 }));
+    // (b) Double click on the design's axes autoranges; later edits keep the data in view.
+    await dblclick("3");
+    await page.fill("input[name=n]", "3000");
+    await page.waitForTimeout(1000);
+    await page.fill("input[name=n]", "12000");
+    const qMax = Math.max(...(FIGURES[0]?.build({ ...DEFAULTS, n: 12000 }, computeDesign({ ...DEFAULTS, n: 12000 })).data
+      .filter((t) => t.meta.role === "V").flatMap((t) => t.y.filter((y): y is number => y !== null)) ?? []));
+    await expect.poll(async () => (await yRange("3"))[1] ?? 0, { timeout: 5000 }).toBeGreaterThanOrEqual(qMax);
+    // (c) Fig. 13 has no y range of its own while the design delivers nothing: a reset then
+    // autoranges, and once the design delivers again the axes are its own.
+    await page.fill("input[name=n]", "3000");
+    await page.locator("[data-figure='13']").scrollIntoViewIfNeeded();
+    await page.fill("input[name=x1]", "-0.5");
+    await page.waitForTimeout(1000);
+    await dblclick("13");
+    await page.fill("input[name=x1]", "-0.08");
+    await page.fill("input[name=m]", "5");
+    const p13 = { ...DEFAULTS, m: 5 };
+    await expect.poll(async () => { const [lo, hi] = await yRange("13"); const [flo, fhi] = fitted("13", p13); return (lo ?? 0) <= (flo ?? 0) && (hi ?? 0) >= (fhi ?? 0); }, { timeout: 5000 }).toBe(true);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
   test("axe-core finds no serious or critical violation in the drawn chart panel (light and dark)", async () => {
     const axePath = createRequire(import.meta.url).resolve("axe-core/axe.min.js");
     for (const colorScheme of ["light", "dark"] as const) {

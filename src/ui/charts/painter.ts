@@ -46,9 +46,10 @@ export interface ChartPainter extends Painter {
   /**
    * The user's view after a zoom, pan or reset ("auto": autorange). A zoom is kept
    * (uirevision keeps it; the panel's own ranges stand back); a reset to the figure's
-   * own ranges or an autorange lets them refit again.
+   * own ranges or an autorange lets them refit again. True when this ended a zoom: the
+   * figure's ranges are then those from before it, and the chart should be redrawn.
    */
-  setView(id: FigureKey, view: View | "auto"): void;
+  setView(id: FigureKey, view: View | "auto"): boolean;
   /** Plotly redrew the chart from the figure it holds; true if that was behind the screen (now the screen is behind). */
   plottedOnScreen(id: FigureKey): boolean;
 }
@@ -82,9 +83,12 @@ class ChartPainterImpl implements ChartPainter {
     return card.spec.build(params, this.design(params), ranges);
   }
 
-  setView(id: FigureKey, view: View | "auto"): void {
+  setView(id: FigureKey, view: View | "auto"): boolean {
     const s = this.state.get(id);
-    if (s !== undefined) s.axes.zoomed = view !== "auto" && isZoom(view, s.plotted);
+    if (s === undefined) return false;
+    const was = s.axes.zoomed;
+    s.axes.zoomed = view !== "auto" && isZoom(view, s.plotted);
+    return was && !s.axes.zoomed;
   }
 
   plottedOnScreen(id: FigureKey): boolean {

@@ -123,7 +123,11 @@ export function mountChartPanel(container: HTMLElement, store: Store): void {
   }, 0);
   const painter = createPainter({
     store, cards, plotly: () => plotly, theme: () => theme, settled: settle.settled, width: plotWidths(cards),
-    onFirstDraw: (card) => listen(card.plot, (v) => painter.setView(card.id, v), redrawnByPlotly(cards.indexOf(card))),
+    onFirstDraw: (card) => listen(card.plot, (v) => {
+      // A zoom that ends (reset, autorange) gives the axes back: refit them to the design now.
+      const slot = slots[cards.indexOf(card)];
+      if (painter.setView(card.id, v) && slot !== undefined) loop.redraw(slot);
+    }, redrawnByPlotly(cards.indexOf(card))),
   });
   const loop = createRenderLoop(slots, painter);
   // Hover and the PNG button read Plotly's state: bring a patched chart up to date first.

@@ -114,16 +114,26 @@ type PLayout = Partial<PlotlyTypes.Layout>;
  * and the panel took it for a zoom (its refit then stood back).
  */
 function resetRangesTo(gd: HTMLElement, fig: Figure): void {
-  type Ax = { _rangeInitial0?: unknown; _rangeInitial1?: unknown };
-  const full = (gd as HTMLElement & { _fullLayout?: Record<string, Ax | undefined> })._fullLayout;
   for (const key of ["xaxis", "yaxis"] as const) {
     const r = fig.layout[key].range;
-    const ax = full?.[key];
-    if (r === undefined || ax === undefined) continue;
-    ax._rangeInitial0 = r[0];
-    ax._rangeInitial1 = r[1];
+    const ax = fullAxis(gd, key);
+    if (ax === undefined) continue;
+    // No range of its own (no data to fit): undefined makes Plotly's reset an autorange.
+    ax._rangeInitial0 = r?.[0];
+    ax._rangeInitial1 = r?.[1];
   }
 }
+
+type FullAxis = { _rangeInitial0?: unknown; _rangeInitial1?: unknown; autorange?: unknown };
+const fullAxis = (gd: HTMLElement, key: "xaxis" | "yaxis"): FullAxis | undefined =>
+  (gd as HTMLElement & { _fullLayout?: Record<string, FullAxis | undefined> })._fullLayout?.[key];
+
+/**
+ * Whether Plotly autoranges an axis of the chart (the user double-clicked it; uirevision
+ * keeps that). A traces-only react with a transition then computes the new range
+ * itself and reports it as a relayout, which the panel would take for a user's zoom.
+ */
+const autoranged = (gd: HTMLElement): boolean => fullAxis(gd, "xaxis")?.autorange === true || fullAxis(gd, "yaxis")?.autorange === true;
 
 /** Applies a planned update to the chart `gd`; returns the figure it now shows. */
 export function applyUpdate(
@@ -142,7 +152,8 @@ export function applyUpdate(
     case "data": {
       if (prev === null) throw new Error("a data update needs the figure shown");
       const fig = textInPlace(prev, u.figure);
-      void plotly.react(gd, data(fig), { ...layout(fig), transition: NO_ANIMATION } as PLayout);
+      const look = autoranged(gd) ? layout(fig) : { ...layout(fig), transition: NO_ANIMATION } as PLayout;
+      void plotly.react(gd, data(fig), look);
       resetRangesTo(gd, fig);
       return fig;
     }

@@ -18,9 +18,11 @@ export function parseNumber(text: string): number | undefined {
 
 export function parseParam(spec: ParamSpec, raw: string): Parsed<number> {
   const v = parseNumber(raw);
-  // A decimal too large for a double (1e400) is reported as written, not as Infinity.
+  // A decimal beyond a double (1e400, 1e-400) is reported as written, not as Infinity or 0.
+  const underflow = v === 0 && /[1-9]/.test(raw.trim().split(/[eE]/)[0] ?? "");
   const issue = checkValue(spec, v === undefined || !Number.isFinite(v) ? raw : v);
-  return issue === null ? { ok: true, value: v as number } : { ok: false, message: issue.message };
+  if (issue === null) return { ok: true, value: v as number };
+  return { ok: false, message: underflow ? issue.message.replace(/got [^;]*$/, `got ${describeGiven(raw)}`) : issue.message };
 }
 
 /** "from~to", each a plain decimal, valid by the same rule as the chart's range fields. */

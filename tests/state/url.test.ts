@@ -102,5 +102,7 @@ describe("state/url", () => {
     expect(decode("z1=abc&z1=").issues.at(-1)?.message).toBe('"z1" appears 2 times; none is valid, so the default z1=13 is used');
     // A decimal beyond a double is reported as written.
     expect(decode("m=1e400").issues[0]?.message).toBe('m must be a number from 0.1 mm to 50 mm; got "1e400"; the default m=2.5 is used');
+    expect(decode("m=1e-400").issues[0]?.message).toBe('m must be a number from 0.1 mm to 50 mm; got "1e-400"; the default m=2.5 is used');
+    expect(decode("m=0").issues[0]?.message).toBe("m must be a number from 0.1 mm to 50 mm; got 0; the default m=2.5 is used");
   });
 });

@@ -19,7 +19,7 @@ export const fig09: FigureSpec = {
     const marks = KEYS.map((k) => ({ x: p.z1, y: designSlide(result, k) }));
     return fitAxes([...curves.map((c) => curveTrace(c, Z1)), markerTrace(marks, Z1, THETA), gapTrace(curves, Z1)], figureLayout({
       title, caption: `${caption}; ${fixedWheel(p)}`, x: Z1, y: THETA,
-      uirevision: `9:${range.from}~${range.to}`, yaxis: slideAxis(curves),
+      uirevision: `9:${range.from}~${range.to}`, yaxis: slideAxis(curves, marks.map((m) => m.y)),
     }));
   },
 };

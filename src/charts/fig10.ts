@@ -66,7 +66,7 @@ export const fig10: FigureSpec = {
       ...curves.map((c) => curveTrace(c, Z1)), crossingTrace(cross, p.z1), markerTrace(marks, Z1, THETA), gapTrace(curves, Z1),
     ], figureLayout({
       title, caption: `${caption}; ${fixedWheel(p)}`, x: Z1, y: THETA, notes: [note],
-      uirevision: `10:${range.from}~${range.to}`, yaxis: slideAxis(curves),
+      uirevision: `10:${range.from}~${range.to}`, yaxis: slideAxis(curves, [...marks.map((m) => m.y), ...cross.map((c) => c.y)]),
     }));
   },
 };

@@ -110,6 +110,23 @@ describe("figure properties over valid designs", () => {
     expect(gaps?.text?.join(" ")).toMatch(/no contact/);
   });
 
+  test("Figures 9 and 10 keep the design marker and the crossings on the chart up to |ϑ| = 100 (the cut at 10 widens)", () => {
+    fc.assert(fc.property(fc.oneof(pumpParams, validParams), (p) => {
+      for (const id of ["9", "10"] as const) {
+        const fig = build(id, p);
+        const range = fig.layout.yaxis.range;
+        if (range === undefined) continue; // autorange: everything is in view
+        for (const t of [...role(fig, "marker"), ...role(fig, "crossing")]) {
+          for (const y of t.y) {
+            if (y === null || Math.abs(y) > 100) continue;
+            expect(y, `figure ${id}, ${t.name}`).toBeGreaterThanOrEqual(Math.min(...range));
+            expect(y, `figure ${id}, ${t.name}`).toBeLessThanOrEqual(Math.max(...range));
+          }
+        }
+      }
+    }), RUNS);
+  });
+
   test("N and V coincide when x1 = x2 = 0 (Figures 3–7)", () => {
     fc.assert(fc.property(pumpParams, (q) => {
       const p = { ...q, x1: 0, x2: 0 };

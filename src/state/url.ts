@@ -92,5 +92,9 @@ export function decode(query: string): Decoded {
     const which = given === undefined ? `none is valid, so ${instead(key)}` : `the last valid one, ${key}=${given}, is used`;
     issues.push({ key, message: `${describeGiven(key)} appears ${n} times; ${which}` });
   }
+  // One key's lines together, keys in the order the link first names them (the sort is stable).
+  const first = new Map<string, number>();
+  entries.forEach(([key], i) => { if (!first.has(key)) first.set(key, i); });
+  issues.sort((a, b) => (first.get(a.key) ?? 0) - (first.get(b.key) ?? 0));
   return { state: { params: params as AppState["params"], ranges: ranges as FigureRanges }, issues };
 }

@@ -99,6 +99,8 @@ describe("state/url", () => {
       '"z1" appears 2 times; the last valid one, z1=20, is used',
     ]);
     expect(decode("f3=40~6").issues[0]?.message).toMatch(/; the default f3=6~40 is used$/);
+    // One key's lines stand together, in the order the link names the keys.
+    expect(decode("z1=abc&m=-5&z1=20").issues.map((i) => i.key)).toEqual(["z1", "z1", "m"]);
     expect(decode("z1=abc&z1=").issues.at(-1)?.message).toBe('"z1" appears 2 times; none is valid, so the default z1=13 is used');
     // A decimal beyond a double is reported as written.
     expect(decode("m=1e400").issues[0]?.message).toBe('m must be a number from 0.1 mm to 50 mm; got "1e400"; the default m=2.5 is used');

@@ -35,7 +35,7 @@ export function encode(state: AppState): string {
     const r = state.ranges[spec.figure];
     const d = DEFAULT_RANGES[spec.figure];
     if (r.from !== d.from || r.to !== d.to) {
-      parts.push(`${spec.urlKey}=${numberText(r.from)}${RANGE_SEPARATOR}${numberText(r.to)}`);
+      parts.push(`${spec.urlKey}=${rangeText(r)}`);
     }
   }
   return parts.join("&");
@@ -45,6 +45,9 @@ export function encode(state: AppState): string {
 function numberText(v: number): string {
   return String(v === 0 ? 0 : v);
 }
+
+/** A sweep range as the URL writes it, "from~to". */
+const rangeText = (r: { readonly from: number; readonly to: number }): string => `${numberText(r.from)}${RANGE_SEPARATOR}${numberText(r.to)}`;
 
 const PARAM_BY_URL = new Map(PARAMS.map((s) => [s.urlKey, s]));
 const RANGE_BY_URL = new Map(RANGES.map((s) => [s.urlKey, s]));
@@ -71,7 +74,7 @@ export function decode(query: string): Decoded {
       if (r.ok) { params[pSpec.key] = r.value; usedText.set(key, numberText(r.value)); } else bad.push({ key, message: r.message });
     } else if (rSpec !== undefined) {
       const r = parseRange(rSpec, raw);
-      if (r.ok) { ranges[rSpec.figure] = r.value; usedText.set(key, `${numberText(r.value.from)}${RANGE_SEPARATOR}${numberText(r.value.to)}`); } else bad.push({ key, message: r.message });
+      if (r.ok) { ranges[rSpec.figure] = r.value; usedText.set(key, rangeText(r.value)); } else bad.push({ key, message: r.message });
     } else {
       bad.push({ key, message: `unknown parameter ${describeGiven(key)} ignored` });
     }
@@ -81,7 +84,7 @@ export function decode(query: string): Decoded {
     if (given !== undefined) return `${key}=${given}, given elsewhere in the link, is used`;
     const p = PARAM_BY_URL.get(key);
     const r = RANGE_BY_URL.get(key);
-    const d = p !== undefined ? numberText(p.default) : r !== undefined ? `${numberText(r.from)}${RANGE_SEPARATOR}${numberText(r.to)}` : "";
+    const d = p !== undefined ? numberText(p.default) : r !== undefined ? rangeText(r) : "";
     return `the default ${key}=${d} is used`;
   };
   const known = (key: string) => PARAM_BY_URL.has(key) || RANGE_BY_URL.has(key);

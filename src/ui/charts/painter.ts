@@ -5,7 +5,7 @@ import type { Figure, FigureKey } from "../../charts/types.ts";
 import type { Store } from "../../state/store.ts";
 import type { ChartCard } from "./card.ts";
 import { patchTraces } from "./patch.ts";
-import { plotConfig, toPlotly, type PlotlyApi } from "./plotly.ts";
+import { plotConfig, toPlotly, viewOf, type PlotlyApi } from "./plotly.ts";
 import type { DrawResult, LoopSlot, Painter } from "./renderLoop.ts";
 import { isZoom, stableAxes, type AxesState, type View } from "./stableAxes.ts";
 import { captionOf, themeFigure, type Theme } from "./theme.ts";
@@ -57,12 +57,9 @@ export interface ChartPainter extends Painter {
 /** The PNG of a chart as shown (the user's zoom included), with its title and notes drawn by Plotly. */
 function downloadPng(plotly: PlotlyApi, card: ChartCard, built: Figure, theme: Theme, width: number): void {
   const fig = themeFigure(built, theme, width, true);
-  const seen = (card.plot as HTMLElement & { layout?: Record<string, { range?: unknown } | undefined> }).layout;
-  const range = (key: "xaxis" | "yaxis") => {
-    const r = seen?.[key]?.range;
-    return Array.isArray(r) && r.length === 2 ? { ...fig.layout[key], range: [Number(r[0]), Number(r[1])] as const } : fig.layout[key];
-  };
-  const shown = toPlotly({ data: fig.data, layout: { ...fig.layout, xaxis: range("xaxis"), yaxis: range("yaxis") } });
+  const seen = viewOf(card.plot);
+  const range = (key: "xaxis" | "yaxis", r: View["x"]) => (r === null ? fig.layout[key] : { ...fig.layout[key], range: r });
+  const shown = toPlotly({ data: fig.data, layout: { ...fig.layout, xaxis: range("xaxis", seen.x), yaxis: range("yaxis", seen.y) } });
   const height = Number((fig.layout as { height?: number }).height ?? 450);
   void plotly.downloadImage(shown, { format: "png", filename: `gear-pump-fig${card.id.padStart(2, "0")}`, width, height, scale: 2 });
 }

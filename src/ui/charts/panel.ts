@@ -7,19 +7,12 @@ import { el } from "../dom.ts";
 import { createCard, type ChartCard } from "./card.ts";
 import { downloadText } from "./download.ts";
 import { createPainter } from "./painter.ts";
-import { loadPlotly, type PlotlyApi } from "./plotly.ts";
+import { loadPlotly, viewOf, type PlotlyApi } from "./plotly.ts";
 import { createRenderLoop, type LoopSlot } from "./renderLoop.ts";
 import type { View } from "./stableAxes.ts";
 import { readTheme } from "./theme.ts";
 
-type PlotEvents = HTMLElement & {
-  on?: (e: string, cb: (ev: Record<string, unknown>) => void) => void;
-  /** The layout Plotly holds (a copy of ours), with the user's zoom written in. */
-  layout?: { xaxis?: { range?: unknown }; yaxis?: { range?: unknown } };
-};
-
-const rangeOf = (r: unknown): View["x"] =>
-  Array.isArray(r) && r.length === 2 && r.every((v) => typeof v === "number") ? [r[0] as number, r[1] as number] : null;
+type PlotEvents = HTMLElement & { on?: (e: string, cb: (ev: Record<string, unknown>) => void) => void };
 
 /**
  * Listens to the chart gd: view(ranges) when the user zooms, pans or resets the axes
@@ -32,7 +25,7 @@ function listen(gd: PlotEvents, view: (v: View | "auto") => void, redrawn: () =>
   gd.on?.call(gd, "plotly_relayout", (ev) => {
     const keys = Object.keys(ev);
     if (keys.some((k) => /^[xy]axis\.autorange/.test(k) && ev[k] === true)) view("auto");
-    else if (keys.some((k) => /^[xy]axis\.range/.test(k))) view({ x: rangeOf(gd.layout?.xaxis?.range), y: rangeOf(gd.layout?.yaxis?.range) });
+    else if (keys.some((k) => /^[xy]axis\.range/.test(k))) view(viewOf(gd));
   });
   gd.on?.call(gd, "plotly_afterplot", redrawn);
 }

@@ -1,5 +1,6 @@
 import type * as PlotlyTypes from "plotly.js";
 import type { Figure } from "../../charts/types.ts";
+import type { View } from "./stableAxes.ts";
 
 export type PlotlyApi = typeof PlotlyTypes;
 
@@ -37,4 +38,13 @@ export function plotConfig(plotly: PlotlyApi, png: () => void): Partial<PlotlyTy
     modeBarButtonsToRemove: ["select2d", "lasso2d", "autoScale2d", "toImage"],
     modeBarButtonsToAdd: [{ name: "png", title: "Download plot as a PNG (with its title)", icon: plotly.Icons.camera, click: png }],
   };
+}
+
+const rangeOf = (r: unknown): View["x"] =>
+  Array.isArray(r) && r.length === 2 && r.every((v) => typeof v === "number") ? [r[0] as number, r[1] as number] : null;
+
+/** The axis ranges a chart shows: Plotly writes the user's zoom into the layout it holds (a copy of ours). */
+export function viewOf(gd: HTMLElement): View {
+  const layout = (gd as HTMLElement & { layout?: { xaxis?: { range?: unknown }; yaxis?: { range?: unknown } } }).layout;
+  return { x: rangeOf(layout?.xaxis?.range), y: rangeOf(layout?.yaxis?.range) };
 }

@@ -106,6 +106,10 @@ const NO_ANIMATION = { duration: 0 } as const;
 type Data = PlotlyTypes.Data[];
 type PLayout = Partial<PlotlyTypes.Layout>;
 
+type FullAxis = { _rangeInitial0?: unknown; _rangeInitial1?: unknown; autorange?: unknown };
+const fullAxis = (gd: HTMLElement, key: "xaxis" | "yaxis"): FullAxis | undefined =>
+  (gd as HTMLElement & { _fullLayout?: Record<string, FullAxis | undefined> })._fullLayout?.[key];
+
 /**
  * Makes the figure's own axis ranges the ones Plotly's reset (a double click, the
  * modebar's home) returns to. Plotly keeps the ranges of its first drawing for that
@@ -124,10 +128,6 @@ function resetRangesTo(gd: HTMLElement, fig: Figure): void {
   }
 }
 
-type FullAxis = { _rangeInitial0?: unknown; _rangeInitial1?: unknown; autorange?: unknown };
-const fullAxis = (gd: HTMLElement, key: "xaxis" | "yaxis"): FullAxis | undefined =>
-  (gd as HTMLElement & { _fullLayout?: Record<string, FullAxis | undefined> })._fullLayout?.[key];
-
 /**
  * Whether Plotly autoranges an axis of the chart (the user double-clicked it; uirevision
  * keeps that). A traces-only react with a transition then computes the new range
@@ -145,19 +145,19 @@ export function applyUpdate(
   // arrays stay shared, which is what Plotly's diff (by identity) and textInPlace rely on.
   const data = (f: Figure) => f.data.map((t) => ({ ...t })) as unknown as Data;
   const layout = (f: Figure) => structuredClone(f.layout) as unknown as PLayout;
+  let shown = u.figure;
   switch (u.kind) {
     case "none": return prev ?? u.figure;
-    case "new": void plotly.react(gd, data(u.figure), layout(u.figure), config); break;
-    case "full": void plotly.react(gd, data(u.figure), layout(u.figure)); break;
+    case "new": void plotly.react(gd, data(shown), layout(shown), config); break;
+    case "full": void plotly.react(gd, data(shown), layout(shown)); break;
     case "data": {
       if (prev === null) throw new Error("a data update needs the figure shown");
-      const fig = textInPlace(prev, u.figure);
-      const look = autoranged(gd) ? layout(fig) : { ...layout(fig), transition: NO_ANIMATION } as PLayout;
-      void plotly.react(gd, data(fig), look);
-      resetRangesTo(gd, fig);
-      return fig;
+      shown = textInPlace(prev, u.figure);
+      const look = autoranged(gd) ? layout(shown) : { ...layout(shown), transition: NO_ANIMATION } as PLayout;
+      void plotly.react(gd, data(shown), look);
+      break;
     }
   }
-  resetRangesTo(gd, u.figure);
-  return u.figure;
+  resetRangesTo(gd, shown);
+  return shown;
 }
